@@ -1,0 +1,20 @@
+// The single translation unit that grants access to the private members
+// named in contact_models/softbond_private_access.h.
+#include "softbond_private_access.h"
+
+namespace softbond {
+namespace access {
+
+template struct Grant<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
+template struct Grant<SettingsMap, &::Settings::settings>;
+
+std::map<std::string, FixCreatorFn> &fix_map(LAMMPS_NS::Modify &modify) {
+  return *(modify.*member_of(ModifyFixMap()));
+}
+
+std::map<std::string, ::Setting *> &settings_map(::Settings &settings) {
+  return settings.*member_of(SettingsMap());
+}
+
+}  // namespace access
+}  // namespace softbond

@@ -59,6 +59,9 @@ void register_contact_models() {
   models.addNormalModel("pfc/linear", NORMAL_PFC_LINEAR);
   register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_OFF, COHESION_OFF>();
   register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_HISTORY, COHESION_OFF>();
+  models.addCohesionModel("softbond", COHESION_SOFTBOND);
+  register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_OFF, COHESION_SOFTBOND>();
+  register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_HISTORY, COHESION_SOFTBOND>();
 }
 
 }  // namespace

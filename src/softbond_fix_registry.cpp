@@ -1,5 +1,6 @@
 #include "softbond_fix_registry.h"
 
+#include "fix_softbond_install.h"
 #include "lammps.h"
 #include "modify.h"
 #include "softbond_private_access.h"
@@ -16,7 +17,7 @@ LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 
 void register_fix_styles(LAMMPS_NS::LAMMPS *lmp) {
   auto &map = access::fix_map(*lmp->modify);
-  (void)map;
+  map["softbond/install"] = &create_fix<FixSoftbondInstall>;
 }
 
 }  // namespace softbond

@@ -1,0 +1,162 @@
+// LIGGGHTS glue of the softbond cohesion model: history slots, settings,
+// properties, pair ordering, kinematics, force application, installation,
+// break events and the critical-time-step report.  All bond physics is in
+// physics/bond_law.h.
+#ifndef SOFTBOND_BOND_GLUE_H
+#define SOFTBOND_BOND_GLUE_H
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <vector>
+
+#include "atom.h"
+#include "comm.h"
+#include "contact_interface.h"
+#include "contact_model_constants.h"
+#include "error.h"
+#include "force.h"
+#include "neighbor.h"
+#include "physics/bond_law.h"
+#include "physics/bond_strength_rng.h"
+#include "physics/critical_timestep.h"
+#include "property_registry.h"
+#include "settings.h"
+#include "softbond_properties.h"
+#include "softbond_runtime.h"
+#include "update.h"
+
+namespace softbond {
+namespace glue {
+
+inline constexpr char kBondModulus[] = "bondModulus";
+inline constexpr char kBondStiffnessRatio[] = "bondStiffnessRatio";
+inline constexpr char kBondTensileStrength[] = "bondTensileStrength";
+inline constexpr char kBondTensileStrengthSD[] = "bondTensileStrengthSD";
+inline constexpr char kBondShearStrength[] = "bondShearStrength";
+inline constexpr char kBondShearStrengthSD[] = "bondShearStrengthSD";
+inline constexpr char kBondSoftening[] = "bondSofteningCoefficient";
+inline constexpr char kBondRadiusMultiplier[] = "bondRadiusMultiplier";
+inline constexpr char kBondMomentFactor[] = "bondMomentFactor";
+inline constexpr char kBondFrictionAngle[] = "bondFrictionAngle";
+
+constexpr const char *kCohesionStyle = "cohesion softbond";
+constexpr double kDegToRad = kPi / 180.0;  // [rad/deg]
+
+// Per type pair bond parameters, connected from fix property/global.
+struct BondProperties {
+  double **modulus_Pa = nullptr;
+  double **stiffness_ratio = nullptr;
+  double **sigma_mean_Pa = nullptr;
+  double **sigma_sd_Pa = nullptr;
+  double **tau_mean_Pa = nullptr;
+  double **tau_sd_Pa = nullptr;
+  double **chi = nullptr;
+  double **radius_multiplier = nullptr;
+  double **beta = nullptr;
+  double **friction_angle_deg = nullptr;
+};
+
+// Kinematics of a pair in the canonical frame (particle 1 = lower atom ID).
+struct PairFrame {
+  int p1, p2;       // local/ghost indices of particles 1 and 2
+  bool i_is_1;      // the framework's i is particle 1
+  double r1_m, r2_m;
+  double arm1_m;    // |x_c - x1| = R1 + g/2 [m]
+  double arm2_m;    // |x_c - x2| = R2 + g/2 [m]
+  BondKinematics k;
+};
+
+using BondKernel = BondForces (*)(const BondConstants &, BondHistory &, const BondKinematics &,
+                                  Unloading);
+
+template <bool M, bool S, bool F, bool C>
+BondForces kernel_instance(const BondConstants &c, BondHistory &h, const BondKinematics &k,
+                           Unloading rule) {
+  return bond_step<M, S, F, C>(c, h, k, rule);
+}
+
+// Selects the specialised kernel once at setup: effects that are off are
+// compiled out of the per-bond step.
+inline BondKernel select_kernel(bool moments, bool shear, bool soften, bool coulomb) {
+  static const BondKernel table[16] = {
+      kernel_instance<false, false, false, false>, kernel_instance<false, false, false, true>,
+      kernel_instance<false, false, true, false>,  kernel_instance<false, false, true, true>,
+      kernel_instance<false, true, false, false>,  kernel_instance<false, true, false, true>,
+      kernel_instance<false, true, true, false>,   kernel_instance<false, true, true, true>,
+      kernel_instance<true, false, false, false>,  kernel_instance<true, false, false, true>,
+      kernel_instance<true, false, true, false>,   kernel_instance<true, false, true, true>,
+      kernel_instance<true, true, false, false>,   kernel_instance<true, true, false, true>,
+      kernel_instance<true, true, true, false>,    kernel_instance<true, true, true, true>};
+  return table[(moments << 3) | (shear << 2) | (soften << 1) | int(coulomb)];
+}
+
+// Per-atom stiffness sums for the critical time step of the first force
+// evaluation of each run (model-spec.md §7.1).
+class TimestepEstimator {
+ public:
+  void begin(int nmax) {
+    kt_.assign(nmax, 0.0);
+    kr_.assign(nmax, 0.0);
+  }
+  void add(int i, double kt_N_per_m, double kr_Nm_per_rad) {
+    kt_[i] += kt_N_per_m;
+    kr_[i] += kr_Nm_per_rad;
+  }
+  void report(LAMMPS_NS::LAMMPS *lmp, double safety);
+
+ private:
+  std::vector<double> kt_, kr_;
+  double last_reported_s_ = 0.0;
+};
+
+class BondGlue {
+ public:
+  BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *hsetup, bool is_wall);
+
+  void register_settings(::Settings &settings);
+  void connect(PropertyRegistry &registry);
+  void begin_pass();
+  void end_pass();
+
+  // One pair evaluation; kn/ks are the point-contact stiffnesses when touching.
+  void contact(LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point, double ks_point,
+               LIGGGHTS::ContactModels::ForceData &i_forces,
+               LIGGGHTS::ContactModels::ForceData &j_forces);
+
+ private:
+  void connect_properties(PropertyRegistry &registry);
+  void choose_kernel();
+  void register_contact_distance();
+  PairFrame pair_frame(const LIGGGHTS::ContactModels::SurfacesCloseData &d, bool update) const;
+  BondConstants constants(const PairFrame &f) const;
+  bool try_install(BondHistory &h, const PairFrame &f);
+  void apply(const PairFrame &f, const BondForces &b, LIGGGHTS::ContactModels::ForceData &fi,
+             LIGGGHTS::ContactModels::ForceData &fj) const;
+  void record_break(const PairFrame &f, const BondForces &b) const;
+  bool owns_pair(const LIGGGHTS::ContactModels::SurfacesCloseData &d) const;
+  void add_timestep_stiffness(const LIGGGHTS::ContactModels::SurfacesCloseData &d,
+                              const PairFrame &f, const BondHistory &h, double kn_point,
+                              double ks_point);
+
+  LAMMPS_NS::LAMMPS *lmp_;
+  bool is_wall_;
+  int history_offset_ = -1;
+  bool moments_ = true, shear_failure_ = true, softening_ = true, elastic_unloading_ = false;
+  double dt_safety_ = 0.8;
+  BondProperties p_;
+  BondKernel kernel_ = nullptr;
+  Unloading rule_ = Unloading::Secant;
+  bool estimate_dt_ = false;
+  TimestepEstimator dt_estimator_;
+};
+
+}  // namespace glue
+}  // namespace softbond
+
+#include "softbond_bond_glue_impl.h"
+
+#endif

@@ -1,0 +1,344 @@
+// Inline definitions of softbond_bond_glue.h.
+#ifndef SOFTBOND_BOND_GLUE_IMPL_H
+#define SOFTBOND_BOND_GLUE_IMPL_H
+
+namespace softbond {
+namespace glue {
+
+using LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+using LIGGGHTS::ContactModels::ForceData;
+using LIGGGHTS::ContactModels::SurfacesCloseData;
+
+// History slot names, in BondHistory order.  Every slot is stored in the
+// canonical (lower atom ID first) frame, so no slot flips sign for the
+// partner: newton flag "0" throughout.
+inline const char *const kHistoryNames[18] = {
+    "softbond_state",       "softbond_softened",    "softbond_ref_distance",
+    "softbond_delta_max",   "softbond_plastic",     "softbond_shear_force_x",
+    "softbond_shear_force_y", "softbond_shear_force_z", "softbond_bend_moment_x",
+    "softbond_bend_moment_y", "softbond_bend_moment_z", "softbond_twist_moment",
+    "softbond_normal_old_x", "softbond_normal_old_y", "softbond_normal_old_z",
+    "softbond_sigma_c",     "softbond_tau_c",       "softbond_dissipated"};
+
+inline BondGlue::BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *hsetup, bool is_wall)
+    : lmp_(lmp), is_wall_(is_wall) {
+  history_offset_ = hsetup->add_history_value(kHistoryNames[0], "0");
+  for (int s = 1; s < 18; ++s) hsetup->add_history_value(kHistoryNames[s], "0");
+}
+
+inline void BondGlue::register_settings(::Settings &settings) {
+  settings.registerOnOff("moments", moments_, true);
+  settings.registerOnOff("shearFailure", shear_failure_, true);
+  settings.registerOnOff("softening", softening_, true);
+  settings.registerOnOff("elasticUnloading", elastic_unloading_, false);
+  settings.registerDoubleSetting("dtSafety", dt_safety_, 0.8);
+  if (!is_wall_) register_unknown_keyword_guard(settings, kCohesionStyle);
+}
+
+// Optional per type pair property: connected if defined, else a constant.
+class OptionalPairProperty {
+ public:
+  double **get(PropertyRegistry &registry, const char *name, double fallback, int ntypes);
+
+ private:
+  std::vector<double> storage_;
+  std::vector<double *> rows_;
+};
+
+template <const char *Name>
+double **optional_pair_property(PropertyRegistry &registry, double fallback, const char *unit,
+                                const Range &range) {
+  static OptionalPairProperty holder;
+  LAMMPS_NS::LAMMPS *lmp = registry.getLAMMPS();
+  const int n = lmp->atom->ntypes;
+  if (!lmp->modify->find_fix_property(Name, "property/global", "peratomtypepair", n, n,
+                                      kCohesionStyle, false)) {
+    return holder.get(registry, Name, fallback, n);
+  }
+  double **target = nullptr;
+  connect_pair_property<Name>(registry, target, kCohesionStyle, unit, range);
+  return target;
+}
+
+inline double **OptionalPairProperty::get(PropertyRegistry &, const char *, double fallback,
+                                          int ntypes) {
+  const int n = ntypes + 1;
+  storage_.assign(n * n, fallback);
+  rows_.resize(n);
+  for (int a = 0; a < n; ++a) rows_[a] = &storage_[a * n];
+  return rows_.data();
+}
+
+inline void BondGlue::connect_properties(PropertyRegistry &r) {
+  const char *s = kCohesionStyle;
+  connect_pair_property<kBondModulus>(r, p_.modulus_Pa, s, "Pa", positive());
+  connect_pair_property<kBondStiffnessRatio>(r, p_.stiffness_ratio, s, "-", positive());
+  connect_pair_property<kBondTensileStrength>(r, p_.sigma_mean_Pa, s, "Pa", positive());
+  connect_pair_property<kBondTensileStrengthSD>(r, p_.sigma_sd_Pa, s, "Pa", non_negative());
+  connect_pair_property<kBondShearStrength>(r, p_.tau_mean_Pa, s, "Pa", positive());
+  connect_pair_property<kBondShearStrengthSD>(r, p_.tau_sd_Pa, s, "Pa", non_negative());
+  connect_pair_property<kBondSoftening>(r, p_.chi, s, "-", non_negative());
+  p_.radius_multiplier = optional_pair_property<kBondRadiusMultiplier>(r, 1.0, "-", positive());
+  p_.beta = optional_pair_property<kBondMomentFactor>(r, 1.0, "-", closed(0.0, 1.0));
+  p_.friction_angle_deg =
+      optional_pair_property<kBondFrictionAngle>(r, 0.0, "deg", {0.0, true, 89.0, "[0, 89]"});
+}
+
+inline void BondGlue::connect(PropertyRegistry &registry) {
+  if (is_wall_) return;
+  if (lmp_->force->newton_pair)
+    lmp_->error->all(FLERR, "cohesion softbond: newton = on is not supported; use 'newton off' "
+                            "(granular pair styles with history require it)");
+  if (!lmp_->atom->radius_flag || !lmp_->atom->omega_flag || !lmp_->atom->rmass_flag)
+    lmp_->error->all(FLERR, "cohesion softbond: the atom style must provide radius, rmass and "
+                            "omega (use atom_style granular or sphere)");
+  connect_properties(registry);
+  choose_kernel();
+  register_contact_distance();
+  estimate_dt_ = true;
+}
+
+inline void BondGlue::choose_kernel() {
+  const int n = lmp_->atom->ntypes;
+  bool any_chi = false, any_phi = false;
+  for (int a = 1; a <= n; ++a)
+    for (int b = 1; b <= n; ++b) {
+      any_chi = any_chi || p_.chi[a][b] > 0.0;
+      any_phi = any_phi || p_.friction_angle_deg[a][b] > 0.0;
+    }
+  kernel_ = select_kernel(moments_, shear_failure_, softening_ && any_chi, shear_failure_ && any_phi);
+  rule_ = elastic_unloading_ ? Unloading::Elastic : Unloading::Secant;
+}
+
+// Largest stretch an intact bond reaches is delta_c = sigma_c (1+chi)(R1+R2)/Ebar
+// (Eq. 3), with sigma_c at most mean + kMaxStrengthSigmas sd; the pair must
+// stay inside the neighbour range until then (model-spec.md §6.3).
+inline void BondGlue::register_contact_distance() {
+  const int n = lmp_->atom->ntypes;
+  double stretch = 0.0;
+  for (int a = 1; a <= n; ++a)
+    for (int b = 1; b <= n; ++b) {
+      const double sigma = p_.sigma_mean_Pa[a][b] + kMaxStrengthSigmas * p_.sigma_sd_Pa[a][b];
+      const double chi = softening_ ? p_.chi[a][b] : 0.0;
+      stretch = std::max(stretch, sigma * (1.0 + chi) / p_.modulus_Pa[a][b]);
+    }
+  const double margin = 0.01;  // round-off and one step of overshoot [-]
+  lmp_->neighbor->register_contact_dist_factor(1.0 + SoftbondRuntime::kMaxGapFactor + stretch +
+                                               margin);
+}
+
+inline void BondGlue::begin_pass() {
+  if (is_wall_) return;
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  if (rt.count_bonds) rt.bonds_intact = rt.bonds_softening = 0;
+  rt.installed_last = 0;
+  if (estimate_dt_) dt_estimator_.begin(lmp_->atom->nmax);
+}
+
+inline void BondGlue::end_pass() {
+  if (is_wall_) return;
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  if (rt.install.pending) {
+    rt.install.pending = false;
+    int64_t local = rt.installed_last, total = 0;
+    MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, lmp_->world);
+    rt.installed_last = total;
+  }
+  if (estimate_dt_) {
+    dt_estimator_.report(lmp_, dt_safety_);
+    estimate_dt_ = false;
+  }
+}
+
+inline bool BondGlue::owns_pair(const SurfacesCloseData &d) const {
+  // newton off: a pair straddling two ranks is computed on both; count it
+  // on one (liggghts-extension-notes.md, "MPI").
+  const int *tag = lmp_->atom->tag;
+  return d.j < lmp_->atom->nlocal || tag[d.i] < tag[d.j];
+}
+
+inline PairFrame BondGlue::pair_frame(const SurfacesCloseData &d, bool update) const {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  PairFrame f;
+  f.i_is_1 = atom->tag[d.i] < atom->tag[d.j];
+  f.p1 = f.i_is_1 ? d.i : d.j;
+  f.p2 = f.i_is_1 ? d.j : d.i;
+  f.r1_m = atom->radius[f.p1];
+  f.r2_m = atom->radius[f.p2];
+  const double sign = f.i_is_1 ? -1.0 : 1.0;  // delta = x_i - x_j; x2 - x1 = sign*delta
+  const double dist = std::sqrt(d.rsq);
+  BondKinematics &k = f.k;
+  k.distance_m = dist;
+  for (int a = 0; a < 3; ++a) k.normal[a] = sign * d.delta[a] / dist;
+  const double half_gap = 0.5 * (dist - f.r1_m - f.r2_m);
+  f.arm1_m = f.r1_m + half_gap;
+  f.arm2_m = f.r2_m + half_gap;
+  if (!update) {
+    zero3(k.dshear_m);
+    zero3(k.dtheta_rad);
+    k.spin_rad = 0.0;
+    return f;
+  }
+  const double dt = lmp_->update->dt;
+  const double *v1 = atom->v[f.p1], *v2 = atom->v[f.p2];
+  const double *w1 = atom->omega[f.p1], *w2 = atom->omega[f.p2];
+  // v_c = (v2 + w2 x (x_c - x2)) - (v1 + w1 x (x_c - x1)), x_c - x1 = arm1 n, x_c - x2 = -arm2 n
+  double w1n[3], w2n[3], dv[3];
+  cross3(w1, k.normal, w1n);
+  cross3(w2, k.normal, w2n);
+  for (int a = 0; a < 3; ++a) dv[a] = (v2[a] - f.arm2_m * w2n[a]) - (v1[a] + f.arm1_m * w1n[a]);
+  const double dvn = dot3(dv, k.normal);
+  for (int a = 0; a < 3; ++a) {
+    k.dshear_m[a] = (dv[a] - dvn * k.normal[a]) * dt;
+    k.dtheta_rad[a] = (w2[a] - w1[a]) * dt;
+  }
+  double wsum[3] = {w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]};
+  k.spin_rad = 0.5 * dot3(wsum, k.normal) * dt;
+  return f;
+}
+
+inline BondConstants BondGlue::constants(const PairFrame &f) const {
+  const int t1 = lmp_->atom->type[f.p1], t2 = lmp_->atom->type[f.p2];
+  BondConstants c = bond_constants_from_section(
+      p_.radius_multiplier[t1][t2] * std::min(f.r1_m, f.r2_m), f.r1_m + f.r2_m,
+      p_.modulus_Pa[t1][t2], p_.stiffness_ratio[t1][t2], p_.beta[t1][t2], p_.chi[t1][t2], 0.0);
+  c.tan_phi = std::tan(p_.friction_angle_deg[t1][t2] * kDegToRad);
+  return c;
+}
+
+inline bool BondGlue::try_install(BondHistory &h, const PairFrame &f) {
+  const BondInstallRequest &req = SoftbondRuntime::instance().install;
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  if (!(atom->mask[f.p1] & req.groupbit) || !(atom->mask[f.p2] & req.groupbit)) return false;
+  const double gap = f.k.distance_m - f.r1_m - f.r2_m;
+  if (gap > req.gap_factor * 0.5 * (f.r1_m + f.r2_m)) return false;  // spec §7.2 step 5
+  const int t1 = atom->type[f.p1], t2 = atom->type[f.p2];
+  const int id1 = atom->tag[f.p1], id2 = atom->tag[f.p2];
+  const double sigma = bond_gaussian_draw(req.seed, id1, id2, 0, p_.sigma_mean_Pa[t1][t2],
+                                          p_.sigma_sd_Pa[t1][t2]);
+  const double tau =
+      bond_gaussian_draw(req.seed, id1, id2, 1, p_.tau_mean_Pa[t1][t2], p_.tau_sd_Pa[t1][t2]);
+  bond_install(h, f.k.distance_m, f.k.normal, sigma, tau);
+  return true;
+}
+
+// F2 on particle 2, F1 = -F2; T2 = (x_c - x2) x F2 + M, T1 = (x_c - x1) x F1 - M.
+inline void BondGlue::apply(const PairFrame &f, const BondForces &b, ForceData &fi,
+                            ForceData &fj) const {
+  const double *n = f.k.normal;
+  double nxf[3];
+  cross3(n, b.force_on_2_N, nxf);
+  ForceData &f1 = f.i_is_1 ? fi : fj;
+  ForceData &f2 = f.i_is_1 ? fj : fi;
+  for (int a = 0; a < 3; ++a) {
+    f2.delta_F[a] += b.force_on_2_N[a];
+    f1.delta_F[a] -= b.force_on_2_N[a];
+    f2.delta_torque[a] += -f.arm2_m * nxf[a] + b.moment_Nm[a];
+    f1.delta_torque[a] += -f.arm1_m * nxf[a] - b.moment_Nm[a];
+  }
+}
+
+inline void BondGlue::record_break(const PairFrame &f, const BondForces &b) const {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  BreakEvent e;
+  e.step = lmp_->update->ntimestep;
+  e.time_s = lmp_->update->atime + (lmp_->update->ntimestep - lmp_->update->atimestep) *
+                                       lmp_->update->dt;
+  e.id1 = atom->tag[f.p1];
+  e.id2 = atom->tag[f.p2];
+  e.mode = b.broke == BondBreak::Tensile ? 1 : 2;
+  for (int a = 0; a < 3; ++a) {
+    e.normal[a] = f.k.normal[a];
+    e.position_m[a] = atom->x[f.p1][a] + f.arm1_m * f.k.normal[a];
+  }
+  const int t1 = atom->type[f.p1], t2 = atom->type[f.p2];
+  e.radius_m = p_.radius_multiplier[t1][t2] * std::min(f.r1_m, f.r2_m);
+  e.info = b.info;
+  SoftbondRuntime::instance().breaks.push_back(e);
+}
+
+inline void BondGlue::add_timestep_stiffness(const SurfacesCloseData &d, const PairFrame &f,
+                                             const BondHistory &h, double kn_point,
+                                             double ks_point) {
+  double kt = kn_point, kr1 = ks_point * f.r1_m * f.r1_m, kr2 = ks_point * f.r2_m * f.r2_m;
+  if (h.state == kStateBonded) {
+    const BondConstants c = constants(f);
+    kt += c.kn_N_per_m;
+    const double kr = std::max(c.bend_Nm_per_rad, c.twist_Nm_per_rad);
+    kr1 += kr + c.ks_N_per_m * f.r1_m * f.r1_m;
+    kr2 += kr + c.ks_N_per_m * f.r2_m * f.r2_m;
+  }
+  const int nlocal = lmp_->atom->nlocal;
+  if (f.p1 < nlocal) dt_estimator_.add(f.p1, kt, kr1);
+  if (f.p2 < nlocal) dt_estimator_.add(f.p2, kt, kr2);
+  (void)d;
+}
+
+inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_point,
+                              ForceData &i_forces, ForceData &j_forces) {
+  if (is_wall_ || !d.contact_history) return;
+  double *slot = &d.contact_history[history_offset_];
+  BondHistory h;
+  std::memcpy(&h, slot, sizeof(BondHistory));
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  if (h.state == kStateNone && !rt.install.pending) {
+    if (estimate_dt_ && kn_point > 0.0) add_timestep_stiffness(d, pair_frame(d, false), h, kn_point, ks_point);
+    return;
+  }
+  const bool update = d.computeflag && d.shearupdate;
+  const PairFrame f = pair_frame(d, update);
+  if (h.state == kStateNone) {
+    if (!try_install(h, f)) return;
+    if (owns_pair(d)) ++rt.installed_last;
+  }
+  if (d.contact_flags) *d.contact_flags |= CONTACT_COHESION_MODEL;
+  if (estimate_dt_) add_timestep_stiffness(d, f, h, kn_point, ks_point);
+  if (h.state != kStateBonded) {
+    std::memcpy(slot, &h, sizeof(BondHistory));
+    return;
+  }
+  const BondForces b = kernel_(constants(f), h, f.k, rule_);
+  std::memcpy(slot, &h, sizeof(BondHistory));
+  apply(f, b, i_forces, j_forces);
+  d.has_force_update = true;
+  if (b.broke != BondBreak::None) {
+    if (rt.record_breaks && owns_pair(d)) record_break(f, b);
+  } else if (rt.count_bonds && owns_pair(d)) {
+    ++rt.bonds_intact;
+    if (h.softened != 0.0) ++rt.bonds_softening;
+  }
+}
+
+inline void TimestepEstimator::report(LAMMPS_NS::LAMMPS *lmp, double safety) {
+  LAMMPS_NS::Atom *atom = lmp->atom;
+  double local[2] = {HUGE_VAL, HUGE_VAL}, global[2];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double m = atom->rmass[i], r = atom->radius[i];
+    local[0] = std::min(local[0], critical_timestep_translational_s(m, kt_[i]));
+    local[1] = std::min(local[1], critical_timestep_rotational_s(0.4 * m * r * r, kr_[i]));
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, lmp->world);
+  const double crit = std::min(global[0], global[1]);
+  if (!std::isfinite(crit)) return;
+  const double dt = lmp->update->dt;
+  if (lmp->comm->me == 0 && std::fabs(crit - last_reported_s_) > 0.01 * crit) {
+    std::ostringstream s;
+    s << "cohesion softbond: critical time step " << crit << " s (translational " << global[0]
+      << " s, rotational " << global[1] << " s; PFC estimate sqrt(m/K)); timestep " << dt
+      << " s = " << dt / crit << " of it\n";
+    if (lmp->screen) fputs(s.str().c_str(), lmp->screen);
+    if (lmp->logfile) fputs(s.str().c_str(), lmp->logfile);
+  }
+  if (dt > safety * crit && std::fabs(crit - last_reported_s_) > 0.01 * crit) {
+    std::ostringstream w;
+    w << "cohesion softbond: timestep " << dt << " s exceeds dtSafety = " << safety
+      << " of the critical time step " << crit << " s";
+    lmp->error->warning(FLERR, w.str().c_str());
+  }
+  last_reported_s_ = crit;
+}
+
+}  // namespace glue
+}  // namespace softbond
+
+#endif

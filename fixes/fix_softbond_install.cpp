@@ -1,0 +1,79 @@
+#include "fix_softbond_install.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include "error.h"
+#include "softbond_runtime.h"
+
+namespace softbond {
+namespace {
+
+constexpr const char *kStyle = "fix softbond/install";
+
+double parse_number(LAMMPS_NS::Error *error, const char *keyword, const char *text) {
+  char *end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0') {
+    std::ostringstream s;
+    s << kStyle << ": keyword '" << keyword << "' expects a number, got '" << text << "'";
+    error->all(FLERR, s.str().c_str());
+  }
+  return v;
+}
+
+void out_of_range(LAMMPS_NS::Error *error, const char *keyword, double v, const char *range) {
+  std::ostringstream s;
+  s << kStyle << ": " << keyword << " = " << v << " is out of range; accepted range " << range;
+  error->all(FLERR, s.str().c_str());
+}
+
+}  // namespace
+
+FixSoftbondInstall::FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg) {
+  scalar_flag = 1;
+  global_freq = 1;
+  extscalar = 0;
+  for (int a = 3; a < narg; a += 2) {
+    const std::string key = arg[a];
+    if (a + 1 >= narg) {
+      std::ostringstream s;
+      s << kStyle << ": keyword '" << key << "' needs a value";
+      error->all(FLERR, s.str().c_str());
+    }
+    const double v = parse_number(error, arg[a], arg[a + 1]);
+    if (key == "gap") {
+      if (!(v >= 0.0 && v <= 2.0 * SoftbondRuntime::kMaxGapFactor))
+        out_of_range(error, "gap", v, "[0, 0.04] (gap / mean radius)");
+      gap_factor_ = v;
+    } else if (key == "seed") {
+      if (!(v >= 0.0) || v != static_cast<long long>(v)) out_of_range(error, "seed", v, ">= 0, integer");
+      seed_ = static_cast<long long>(v);
+    } else {
+      std::ostringstream s;
+      s << kStyle << ": unknown keyword '" << key << "'; accepted keywords: gap seed";
+      error->all(FLERR, s.str().c_str());
+    }
+  }
+}
+
+int FixSoftbondInstall::setmask() { return LAMMPS_NS::FixConst::PRE_FORCE; }
+
+void FixSoftbondInstall::setup_pre_force(int) {
+  if (done_) return;
+  BondInstallRequest &req = SoftbondRuntime::instance().install;
+  req.pending = true;
+  req.gap_factor = gap_factor_;
+  req.seed = static_cast<uint64_t>(seed_);
+  req.groupbit = groupbit;
+  done_ = true;
+}
+
+double FixSoftbondInstall::compute_scalar() {
+  return static_cast<double>(SoftbondRuntime::instance().installed_last);
+}
+
+}  // namespace softbond

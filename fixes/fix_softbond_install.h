@@ -1,0 +1,35 @@
+// fix ID group softbond/install [gap g] [seed s]
+//
+// Installs softbond parallel bonds on the next force evaluation (the setup
+// of the next run) between every pair of atoms of the group whose surface
+// gap is at most g (R1 + R2)/2 (model-spec.md §7.2 step 5).  Pairs that come
+// into contact later are never bonded.  Strengths are drawn per bond from
+// the Gaussians of the cohesion softbond properties, seeded from
+// (seed, lower atom ID, higher atom ID).
+//   gap  g [-]  default 1e-6, accepted range [0, 0.04]
+//   seed s [-]  default 4711, accepted range >= 0 (integer)
+// Usage: define the fix, `run 0`, then unfix (or leave it: it acts once).
+#ifndef SOFTBOND_FIX_SOFTBOND_INSTALL_H
+#define SOFTBOND_FIX_SOFTBOND_INSTALL_H
+
+#include "fix.h"
+
+namespace softbond {
+
+class FixSoftbondInstall : public LAMMPS_NS::Fix {
+ public:
+  FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
+  int setmask() override;
+  void setup_pre_force(int vflag) override;
+  double compute_scalar() override;
+
+ private:
+  double gap_factor_ = 1e-6;
+  long long seed_ = 4711;
+  bool done_ = false;
+  double installed_ = 0.0;
+};
+
+}  // namespace softbond
+
+#endif

@@ -69,7 +69,8 @@ list(APPEND SOFTBOND_SOURCES ${SOFTBOND_FIX_SOURCES})
 add_executable(liggghts-softbond ${SOFTBOND_SOURCES})
 target_include_directories(liggghts-softbond PRIVATE
     ${SOFTBOND_GENERATED_DIR} ${PROJECT_SOURCE_DIR}/contact_models ${PROJECT_SOURCE_DIR}/fixes
-    ${PROJECT_SOURCE_DIR}/src ${LIGGGHTS_INCLUDE_DIR} ${VTK_INCLUDE_DIR})
+    ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(liggghts-softbond SYSTEM PRIVATE ${LIGGGHTS_INCLUDE_DIR} ${VTK_INCLUDE_DIR})
 target_compile_definitions(liggghts-softbond PRIVATE ${SOFTBOND_LIGGGHTS_DEFINITIONS})
 # Hidden visibility: template instances compiled here (e.g. packaged
 # tangential models) must not replace the library's own copies through the

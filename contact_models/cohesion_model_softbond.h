@@ -2,8 +2,8 @@
 // Ma & Huang with brittle shear failure, bending and twisting moments.
 // LIGGGHTS glue only: the law is contact_models/physics/bond_law.h.
 //
-//   pair_style gran model pfc/linear tangential history cohesion softbond \
-//       [moments on|off] [shearFailure on|off] [softening on|off] \
+//   pair_style gran model pfc/linear tangential history cohesion softbond
+//       [moments on|off] [shearFailure on|off] [softening on|off]
 //       [elasticUnloading on|off] [dtSafety f]
 //
 // Documentation: doc/cohesion_softbond.md (properties, history, outputs).

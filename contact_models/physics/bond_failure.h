@@ -1,0 +1,41 @@
+// Bond failure (micro-crack) criteria: Ma & Huang Eqs. 1 and 2, spec section 5.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace softbond {
+
+enum class BondBreak { None, Tensile, Shear };
+
+// delta_n + beta Rbar |theta| >= delta_c  (Ma & Huang Eq. 1, beta exposed per spec 5.1).
+inline bool tensile_failure(double delta_n_m, double theta_bend_rad, double radius_m, double beta,
+                            double delta_c_m) {
+  return delta_n_m + beta * radius_m * std::abs(theta_bend_rad) >= delta_c_m;
+}
+
+// tau = |Fs|/A + beta |Mt| Rbar / J [Pa]  (Ma & Huang Eq. 2; PFC pbSMax carries beta).
+inline double shear_stress_Pa(double shear_force_N, double twist_moment_Nm, double area_m2,
+                              double radius_m, double polar_m4, double beta) {
+  return std::abs(shear_force_N) / area_m2 + beta * std::abs(twist_moment_Nm) * radius_m / polar_m4;
+}
+
+// Shear strength [Pa] = tau_c - sigma tan(phi), sigma = min(Fb_n / A, sigma_c) tension
+// positive: the average normal stress without the moment term (PFC pbShearStrength, spec 5.2).
+// Tension lowers, compression raises the strength. tan_phi == 0 returns tau_c exactly
+// (Ma & Huang Eq. 2 uses a constant tau_c). Not clamped at zero: a non-positive strength
+// breaks the bond at once, as in PFC.
+inline double shear_strength_Pa(double tau_c_Pa, double normal_force_N, double area_m2,
+                                double tan_phi, double sigma_c_Pa) {
+  if (tan_phi == 0.0) return tau_c_Pa;
+  const double sigma_Pa = std::min(normal_force_N / area_m2, sigma_c_Pa);
+  return tau_c_Pa - sigma_Pa * tan_phi;
+}
+
+// Failure mode; both criteria in the same step count as Tensile (spec section 5.3).
+inline BondBreak classify_failure(bool tensile, bool shear) {
+  if (tensile) return BondBreak::Tensile;
+  return shear ? BondBreak::Shear : BondBreak::None;
+}
+
+}  // namespace softbond

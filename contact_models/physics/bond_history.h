@@ -1,0 +1,45 @@
+// Per-contact bond history (spec section 4.1), laid out as the 18 doubles LIGGGHTS stores.
+#pragma once
+
+#include <cstring>
+
+#include "math_util.h"
+
+namespace softbond {
+
+// PFC pb_state codes (spec section 4.1).
+constexpr double kStateNone = 0.0;           // never bonded
+constexpr double kStateBonded = 3.0;         // bonded
+constexpr double kStateBrokenTensile = 1.0;  // broken by Ma & Huang Eq. 1
+constexpr double kStateBrokenShear = 2.0;    // broken by Ma & Huang Eq. 2
+
+struct BondHistory {
+  double state;              // 0 never bonded, 3 bonded, 1 broken tensile, 2 broken shear
+  double softened;           // 0/1: delta_max has passed delta1
+  double ref_distance_m;     // d0: centre distance when the bond was installed [m]
+  double delta_max_m;        // largest neutral-plane stretch reached [m]
+  double plastic_m;          // plastic opening delta_p (Elastic unloading rule only) [m]
+  double shear_force_N[3];   // bond shear force on particle 2, global frame, in plane [N]
+  double bend_moment_Nm[3];  // bond bending moment on particle 2, in plane [N m]
+  double twist_moment_Nm;    // bond twisting moment on particle 2 about n [N m]
+  double normal_old[3];      // unit normal n at the previous step [-]
+  double sigma_c_Pa;         // this bond's normal (tensile) strength [Pa]
+  double tau_c_Pa;           // this bond's shear strength (cohesion) [Pa]
+  double dissipated_J;       // softening work dissipated so far [J]
+};
+static_assert(sizeof(BondHistory) == 18 * sizeof(double), "BondHistory must be 18 doubles");
+
+// Installs a bond at the current distance: forces and moments start at zero (spec section 3).
+inline void bond_install(BondHistory& h, double distance_m, const double normal[3],
+                         double sigma_c_Pa, double tau_c_Pa) {
+  std::memset(&h, 0, sizeof(BondHistory));
+  h.state = kStateBonded;
+  h.ref_distance_m = distance_m;
+  copy3(normal, h.normal_old);
+  h.sigma_c_Pa = sigma_c_Pa;
+  h.tau_c_Pa = tau_c_Pa;
+}
+
+inline bool bond_is_active(const BondHistory& h) { return h.state == kStateBonded; }
+
+}  // namespace softbond

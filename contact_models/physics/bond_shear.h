@@ -1,0 +1,19 @@
+// Elastic bond shear spring (PFC parallel bond, spec section 4.2): Fb_s <- R(Fb_s) - ksbar A ds.
+#pragma once
+
+#include "math_util.h"
+
+namespace softbond {
+
+// Adds the increment -ks ds to the (already rotated) shear force on particle 2 [N]. The shear
+// displacement of 2 relative to 1 [m] is projected onto the contact plane of unit normal n first,
+// so Fb_s stays in the plane even if the caller passes a full relative displacement.
+inline void bond_shear_increment(double shear_force_N[3], double ks_N_per_m,
+                                 const double dshear_m[3], const double n[3]) {
+  double ds_m[3];
+  copy3(dshear_m, ds_m);
+  project_out3(n, ds_m);
+  axpy3(-ks_N_per_m, ds_m, shear_force_N);
+}
+
+}  // namespace softbond

@@ -1,0 +1,52 @@
+// Objective rotation of stored contact-plane vectors (shear force, bending moment) when the
+// contact normal turns, spec section 4.4: tilt n_old -> n_new (Rodrigues), spin about n_new,
+// re-project onto the new plane.
+#pragma once
+
+#include <cmath>
+
+#include "math_util.h"
+
+namespace softbond {
+
+// Rodrigues rotation of v about the unit axis k by the angle whose cosine / sine are c / s.
+inline void rotate_about_axis(double v[3], const double k[3], double c, double s) {
+  double kxv[3];
+  cross3(k, v, kxv);
+  const double kv = dot3(k, v);
+  for (int i = 0; i < 3; ++i) v[i] = v[i] * c + kxv[i] * s + k[i] * kv * (1.0 - c);
+}
+
+// Minimal rotation taking unit a to unit b applied to v, with axis a x b (|a x b| = sin):
+// v' = c v + (a x b) x v + (a x b)((a x b).v)/(1 + c). Dividing by 1 + c instead of sin^2
+// keeps it exact as a -> b; for antiparallel normals (c -> -1) the tilt is skipped.
+inline void tilt(double v[3], const double a[3], const double b[3]) {
+  const double c = dot3(a, b);
+  if (c <= -1.0 + 1e-12) return;
+  double axb[3], axbxv[3];
+  cross3(a, b, axb);
+  cross3(axb, v, axbxv);
+  const double w = dot3(axb, v) / (1.0 + c);
+  for (int i = 0; i < 3; ++i) v[i] = c * v[i] + axbxv[i] + w * axb[i];
+}
+
+// Normalises a copy of n into out; returns false for a zero vector.
+inline bool unit_copy(const double n[3], double out[3]) {
+  const double len = norm3(n);
+  if (!(len > 0.0)) return false;
+  for (int i = 0; i < 3; ++i) out[i] = n[i] / len;
+  return true;
+}
+
+// Spec section 4.4. spin_rad = ((w1 + w2)/2 . n) dt [rad]. The normals need not be exactly
+// unit (they are normalised here); a zero n_old skips the tilt, a zero n_new leaves v unchanged.
+inline void rotate_into_plane(double v[3], const double n_old[3], const double n_new[3],
+                              double spin_rad) {
+  double a[3], b[3];
+  if (!unit_copy(n_new, b)) return;
+  if (unit_copy(n_old, a)) tilt(v, a, b);
+  if (spin_rad != 0.0) rotate_about_axis(v, b, std::cos(spin_rad), std::sin(spin_rad));
+  project_out3(b, v);
+}
+
+}  // namespace softbond

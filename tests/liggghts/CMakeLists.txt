@@ -1,0 +1,10 @@
+# Tests that run LIGGGHTS scenes through build/liggghts-softbond.
+file(GLOB LIGGGHTS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.cpp)
+add_executable(softbond_liggghts_tests scene_runner.cpp ${LIGGGHTS_TEST_SOURCES})
+target_link_libraries(softbond_liggghts_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(softbond_liggghts_tests PRIVATE
+    SOFTBOND_EXECUTABLE="$<TARGET_FILE:liggghts-softbond>"
+    SOFTBOND_SCENE_DIR="${CMAKE_CURRENT_LIST_DIR}/scenes"
+    SOFTBOND_TEST_WORK_DIR="${PROJECT_BINARY_DIR}/test-runs")
+add_dependencies(softbond_liggghts_tests liggghts-softbond)
+gtest_discover_tests(softbond_liggghts_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

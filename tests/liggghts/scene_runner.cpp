@@ -1,0 +1,88 @@
+#include "scene_runner.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace softbond_test {
+
+std::string softbond_executable() { return SOFTBOND_EXECUTABLE; }
+
+static std::string test_dir_name() {
+  const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scene";
+  for (char &c : name)
+    if (c == '/') c = '_';
+  return name;
+}
+
+static std::string quote(const std::string &s) { return "'" + s + "'"; }
+
+SceneRun run_scene(const std::string &scene, const Vars &vars, int nprocs,
+                   const std::string &executable) {
+  static int counter = 0;
+  SceneRun run;
+  const fs::path dir = fs::path(SOFTBOND_TEST_WORK_DIR) /
+                       (test_dir_name() + "-" + std::to_string(++counter));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto &entry : fs::directory_iterator(SOFTBOND_SCENE_DIR))
+    fs::copy(entry.path(), dir / entry.path().filename(), fs::copy_options::recursive);
+  run.dir = dir.string();
+  std::ostringstream cmd;
+  cmd << "cd " << quote(run.dir) << " && ";
+  if (nprocs > 1) cmd << "mpirun --allow-run-as-root --oversubscribe -np " << nprocs << " ";
+  cmd << (executable.empty() ? softbond_executable() : executable) << " -in " << scene
+      << " -log log.lammps";
+  for (const auto &v : vars) cmd << " -var " << v.first << " " << quote(v.second);
+  cmd << " > screen.txt 2>&1";
+  const int status = std::system(cmd.str().c_str());
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.screen = read_text(run.file("screen.txt"));
+  return run;
+}
+
+std::string read_text(const std::string &path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::vector<double>> read_table(const std::string &path) {
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::vector<double> row;
+    double v;
+    while (s >> v) row.push_back(v);
+    if (!row.empty() && s.eof()) rows.push_back(row);
+  }
+  return rows;
+}
+
+std::vector<std::string> thermo_lines(const std::string &log_text) {
+  std::vector<std::string> lines;
+  std::istringstream s(log_text);
+  std::string line;
+  bool in_block = false;
+  while (std::getline(s, line)) {
+    if (line.find("Step") != std::string::npos && line.find("Atoms") != std::string::npos)
+      in_block = true;
+    if (line.rfind("Loop time", 0) == 0) in_block = false;
+    if (in_block) lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace softbond_test

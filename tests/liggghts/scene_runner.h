@@ -1,0 +1,38 @@
+// Runs LIGGGHTS scenes with build/liggghts-softbond (or the packaged
+// liggghts) in a fresh directory and reads their whitespace tables.
+#ifndef SOFTBOND_TESTS_SCENE_RUNNER_H
+#define SOFTBOND_TESTS_SCENE_RUNNER_H
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace softbond_test {
+
+using Vars = std::vector<std::pair<std::string, std::string>>;
+
+struct SceneRun {
+  int exit_code = -1;
+  std::string dir;     // working directory of the run
+  std::string screen;  // stdout + stderr
+  std::string file(const std::string &name) const { return dir + "/" + name; }
+};
+
+// Copies tests/liggghts/scenes into a fresh directory named after the
+// current test and runs `scene` there with -var NAME VALUE for each var.
+SceneRun run_scene(const std::string &scene, const Vars &vars, int nprocs = 1,
+                   const std::string &executable = "");
+
+// Rows of numbers; lines starting with '#' or not numeric are skipped.
+std::vector<std::vector<double>> read_table(const std::string &path);
+
+std::string read_text(const std::string &path);
+
+// Thermo block lines (from the "Step" header to "Loop time") of a log.
+std::vector<std::string> thermo_lines(const std::string &log_text);
+
+std::string softbond_executable();
+
+}  // namespace softbond_test
+
+#endif

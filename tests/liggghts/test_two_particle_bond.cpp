@@ -1,0 +1,184 @@
+// Two bonded spheres under prescribed motion, run through
+// build/liggghts-softbond (issue: verification 7b).  The expected curves are
+// written out here from the paper's formulas, independently of the law's code.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene_runner.h"
+
+using softbond_test::read_table;
+using softbond_test::run_scene;
+using softbond_test::SceneRun;
+using softbond_test::Vars;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Scene defaults (tests/liggghts/scenes/bond_properties.in, two_particle.in).
+constexpr double R = 1e-3;          // both radii [m]
+constexpr double Eb = 20e9;         // bond modulus [Pa]
+constexpr double kappab = 4.0;      // bond stiffness ratio [-]
+constexpr double sigma_c = 15e6;    // normal bond strength [Pa]
+constexpr double chi = 6.67;        // softening coefficient [-]
+constexpr double dt = 1e-7;         // time step [s]
+constexpr double A = kPi * R * R;   // bond area [m^2]
+constexpr double I = kPi * R * R * R * R / 4.0;
+constexpr double J = 2.0 * I;
+constexpr double knbar = Eb / (2 * R);      // [Pa/m]
+constexpr double kl = knbar * A;             // k_l [N/m]
+constexpr double Fmax = sigma_c * A;         // [N]
+constexpr double delta1 = Fmax / kl;         // [m]
+constexpr double deltac = delta1 * (1 + chi);  // Ma & Huang Eq. 3 [m]
+
+// Columns of two_particle.in's output.
+enum Col { kStep = 0, kDist, kFx, kFy, kFz, kTx, kTy, kTz };
+
+double envelope(double delta, double c = chi) {
+  const double dc = delta1 * (1 + c);
+  if (delta <= delta1) return kl * delta;
+  if (delta >= dc) return 0.0;
+  return Fmax * (dc - delta) / (dc - delta1);
+}
+
+SceneRun two_particle(const Vars &vars, int np = 1) {
+  SceneRun run = run_scene("two_particle.in", vars, np);
+  EXPECT_EQ(run.exit_code, 0) << run.screen;
+  return run;
+}
+
+// First output step at which the force and torque on particle 2 vanish.
+double first_zero_step(const std::vector<std::vector<double>> &rows) {
+  for (const auto &r : rows)
+    if (r[kFx] == 0.0 && r[kFy] == 0.0 && r[kFz] == 0.0 && r[kTx] == 0.0 && r[kTy] == 0.0 &&
+        r[kTz] == 0.0)
+      return r[kStep];
+  return -1;
+}
+
+}  // namespace
+
+TEST(TwoParticleBond, PullToFailureFollowsAnalyticSofteningEnvelope) {
+  const SceneRun run = two_particle({{"motion", "pull"}, {"steps", "12000"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  ASSERT_GT(rows.size(), 1000u);
+  double max_err = 0.0;
+  for (const auto &r : rows) {
+    const double delta = r[kDist] - 2 * R;
+    max_err = std::max(max_err, std::fabs(-r[kFx] - envelope(delta)));
+  }
+  // 1e-6 F_max: the issue's bound; printed values carry 15 digits, the
+  // stretch is exact to ~1e-19 m (1e-12 of delta1).
+  EXPECT_LT(max_err, 1e-6 * Fmax);
+  EXPECT_NEAR(first_zero_step(rows), std::ceil(deltac / (0.01 * dt) / 10) * 10, 10.0)
+      << "breaks within one output interval of delta_c";
+}
+
+TEST(TwoParticleBond, BrittleBondWithZeroChiBreaksAtPeakForce) {
+  const SceneRun run =
+      two_particle({{"motion", "pull"}, {"chi", "0"}, {"steps", "3000"}, {"every", "1"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  double peak = 0.0;
+  for (const auto &r : rows) peak = std::max(peak, -r[kFx]);
+  // The last intact step is within one step (1e-9 m of stretch) below F_max.
+  EXPECT_LE(peak, Fmax * (1 + 1e-12));
+  EXPECT_GE(peak, Fmax - 1.001 * kl * 1e-9);
+  EXPECT_NEAR(first_zero_step(rows), delta1 / (0.01 * dt), 1.0);
+}
+
+TEST(TwoParticleBond, ShearGrowsElasticallyThenBreaksAtShearStrength) {
+  const double tau_c = 5e6;
+  const SceneRun run = two_particle(
+      {{"motion", "shear"}, {"tau", "5e6"}, {"steps", "3000"}, {"every", "1"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  const double ksA = kl / kappab;
+  const double u_break = tau_c * A / ksA;  // Eq. 2 with Mt = 0 [m]
+  for (const auto &r : rows) {
+    const double u = r[kStep] * 0.01 * dt;
+    if (u >= u_break * 0.999) break;
+    // (u/d)^2 ~ 1e-6: tilt of the contact plane and the small stretch.
+    EXPECT_NEAR(std::hypot(r[kFx], r[kFy]), ksA * u, 1e-4 * ksA * u + 1e-12) << r[kStep];
+  }
+  EXPECT_NEAR(first_zero_step(rows), u_break / (0.01 * dt), 2.0);
+}
+
+TEST(TwoParticleBond, BendingBreaksWhenEdgeStretchReachesCriticalStretch) {
+  const SceneRun run = two_particle(
+      {{"motion", "bend"}, {"rate", "10"}, {"steps", "13000"}, {"every", "1"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  const double knI = knbar * I;
+  const double theta_break = deltac / R;  // Eq. 1 with delta_n = 0, beta = 1 [rad]
+  for (const auto &r : rows) {
+    const double theta = r[kStep] * 10 * dt;
+    if (theta >= theta_break * 0.999) break;
+    // Pure bending: moment k_n I theta, no force (equal radii, no sliding).
+    EXPECT_NEAR(-r[kTz], knI * theta, 1e-9 * knI * theta_break) << r[kStep];
+    EXPECT_LT(std::fabs(r[kFy]), 1e-9 * Fmax);
+  }
+  EXPECT_NEAR(first_zero_step(rows), theta_break / (10 * dt), 2.0);
+}
+
+TEST(TwoParticleBond, TwistBreaksWhenTorsionalShearStressReachesShearStrength) {
+  const double tau_c = 5e6;
+  const SceneRun run = two_particle(
+      {{"motion", "twist"}, {"rate", "10"}, {"tau", "5e6"}, {"steps", "3000"}, {"every", "1"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  const double ksJ = knbar / kappab * J;
+  const double theta_break = tau_c * J / (R * ksJ);  // Eq. 2 with Fs = 0 [rad]
+  for (const auto &r : rows) {
+    const double theta = r[kStep] * 10 * dt;
+    if (theta >= theta_break * 0.999) break;
+    EXPECT_NEAR(-r[kTx], ksJ * theta, 1e-9 * ksJ * theta_break) << r[kStep];
+  }
+  EXPECT_NEAR(first_zero_step(rows), theta_break / (10 * dt), 2.0);
+}
+
+TEST(TwoParticleBond, RigidRotationThrough360DegreesProducesNoBondForce) {
+  // omega = 100 rad/s, dt = 1e-7 s: 2 pi / (100 dt) = 628,319 steps per turn.
+  const SceneRun run = two_particle(
+      {{"motion", "rotate"}, {"rate", "100"}, {"steps", "630000"}, {"every", "1000"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  ASSERT_GT(rows.size(), 600u);
+  double worst_force = 0.0, worst_torque = 0.0;
+  for (const auto &r : rows) {
+    worst_force = std::max({worst_force, std::fabs(r[kFx]), std::fabs(r[kFy]), std::fabs(r[kFz])});
+    worst_torque = std::max({worst_torque, std::fabs(r[kTx]), std::fabs(r[kTy]), std::fabs(r[kTz])});
+  }
+  // Round-off: positions ~1e-3 m carry ~2e-19 m of rounding, times k_l ~ 3e7 N/m
+  // gives ~1e-11 N; 1e-9 of F_max (4.7e-8 N) bounds that with margin.
+  EXPECT_LT(worst_force, 1e-9 * Fmax);
+  EXPECT_LT(worst_torque, 1e-9 * Fmax * R);
+}
+
+TEST(TwoParticleBond, BondPersistsWhileSeparatedAcrossForcedNeighbourRebuilds) {
+  // Pull to 0.9 delta_c (into the softening branch, surfaces apart) with a
+  // neighbour rebuild on every step; the force must keep following the envelope.
+  const int steps = static_cast<int>(0.9 * deltac / (0.01 * dt));
+  const SceneRun run = two_particle(
+      {{"motion", "pull"}, {"steps", std::to_string(steps)}, {"rebuild", "1"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  ASSERT_FALSE(rows.empty());
+  const auto &last = rows.back();
+  const double delta = last[kDist] - 2 * R;
+  EXPECT_GT(delta, 0.85 * deltac);
+  EXPECT_NEAR(-last[kFx], envelope(delta), 1e-6 * Fmax);
+  EXPECT_NE(run.screen.find("Neighbor list builds = " + std::to_string(steps)), std::string::npos)
+      << "a rebuild on every step";
+}
+
+TEST(TwoParticleBond, BreakStepIsTheSameOnTwoRanksWithThePairCrossingTheBoundary) {
+  // The pair starts left of x = 0 (the 2-rank boundary) and drifts right while
+  // being pulled, so both particles migrate between ranks before the break.
+  Vars vars = {{"motion", "pull"}, {"steps", "12000"}, {"every", "1"},
+               {"shift", "-0.003"}, {"drift", "3"}};
+  const SceneRun one = two_particle(vars, 1);
+  vars.insert(vars.end(), {{"px", "2"}, {"py", "1"}, {"pz", "1"}});
+  const SceneRun two = two_particle(vars, 2);
+  const auto rows1 = read_table(one.file("motion.txt"));
+  const auto rows2 = read_table(two.file("motion.txt"));
+  ASSERT_EQ(rows1.size(), rows2.size());
+  EXPECT_GT(first_zero_step(rows1), 0);
+  EXPECT_EQ(first_zero_step(rows1), first_zero_step(rows2));
+  EXPECT_NE(two.screen.find("2 by 1 by 1"), std::string::npos) << two.screen.substr(0, 2000);
+}

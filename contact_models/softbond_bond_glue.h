@@ -136,7 +136,9 @@ class BondGlue {
   bool try_install(BondHistory &h, const PairFrame &f);
   void apply(const PairFrame &f, const BondForces &b, LIGGGHTS::ContactModels::ForceData &fi,
              LIGGGHTS::ContactModels::ForceData &fj) const;
-  void record_break(const PairFrame &f, const BondForces &b) const;
+  void record_break(const PairFrame &f, const BondForces &b, const BondHistory &h) const;
+  void collect_bond(const PairFrame &f, const BondHistory &h) const;
+  void add_point_energy(const LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point) const;
   bool owns_pair(const LIGGGHTS::ContactModels::SurfacesCloseData &d) const;
   void add_timestep_stiffness(const LIGGGHTS::ContactModels::SurfacesCloseData &d,
                               const PairFrame &f, const BondHistory &h, double kn_point,
@@ -149,6 +151,7 @@ class BondGlue {
   double dt_safety_ = 0.8;
   BondProperties p_;
   BondKernel kernel_ = nullptr;
+  std::vector<double> tan_phi_;  // tan(friction angle) per type pair, (ntypes+1)^2 [-]
   Unloading rule_ = Unloading::Secant;
   bool estimate_dt_ = false;
   TimestepEstimator dt_estimator_;

@@ -2,6 +2,8 @@
 #ifndef SOFTBOND_BOND_GLUE_IMPL_H
 #define SOFTBOND_BOND_GLUE_IMPL_H
 
+#include "domain.h"
+
 namespace softbond {
 namespace glue {
 
@@ -26,7 +28,29 @@ inline BondGlue::BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup
   for (int s = 1; s < 18; ++s) hsetup->add_history_value(kHistoryNames[s], "0");
 }
 
+// newton pair and the atom style, checked at pair_style once the box
+// exists (the atom style is then fixed; newton pair could change only
+// through the two-argument 'newton off on', which this check rejects too
+// early) and again at init.  The pair_style check is the one that names
+// this style: at init, pair gran's own checks of both run before the
+// models connect.
+inline void check_newton_and_atom_style(LAMMPS_NS::LAMMPS *lmp) {
+  if (lmp->force->newton_pair)
+    lmp->error->all(FLERR, "cohesion softbond: newton pair = on is not supported; accepted: off "
+                           "(use 'newton off'; granular pair styles with contact history need it)");
+  LAMMPS_NS::Atom *atom = lmp->atom;
+  if (atom->radius_flag && atom->omega_flag && atom->rmass_flag) return;
+  std::ostringstream s;
+  s << "cohesion softbond: atom_style " << atom->atom_style << " lacks per-atom";
+  if (!atom->radius_flag) s << " radius";
+  if (!atom->rmass_flag) s << " rmass";
+  if (!atom->omega_flag) s << " omega";
+  s << "; accepted: an atom style with radius, rmass and omega (atom_style granular or sphere)";
+  lmp->error->all(FLERR, s.str().c_str());
+}
+
 inline void BondGlue::register_settings(::Settings &settings) {
+  if (!is_wall_ && lmp_->domain->box_exist) check_newton_and_atom_style(lmp_);
   settings.registerOnOff("moments", moments_, true);
   settings.registerOnOff("shearFailure", shear_failure_, true);
   settings.registerOnOff("softening", softening_, true);
@@ -86,12 +110,7 @@ inline void BondGlue::connect_properties(PropertyRegistry &r) {
 
 inline void BondGlue::connect(PropertyRegistry &registry) {
   if (is_wall_) return;
-  if (lmp_->force->newton_pair)
-    lmp_->error->all(FLERR, "cohesion softbond: newton = on is not supported; use 'newton off' "
-                            "(granular pair styles with history require it)");
-  if (!lmp_->atom->radius_flag || !lmp_->atom->omega_flag || !lmp_->atom->rmass_flag)
-    lmp_->error->all(FLERR, "cohesion softbond: the atom style must provide radius, rmass and "
-                            "omega (use atom_style granular or sphere)");
+  check_newton_and_atom_style(lmp_);
   connect_properties(registry);
   choose_kernel();
   register_contact_distance();
@@ -106,6 +125,10 @@ inline void BondGlue::choose_kernel() {
       any_chi = any_chi || p_.chi[a][b] > 0.0;
       any_phi = any_phi || p_.friction_angle_deg[a][b] > 0.0;
     }
+  tan_phi_.assign((n + 1) * (n + 1), 0.0);
+  for (int a = 1; a <= n; ++a)
+    for (int b = 1; b <= n; ++b)
+      tan_phi_[a * (n + 1) + b] = std::tan(p_.friction_angle_deg[a][b] * kDegToRad);
   kernel_ = select_kernel(moments_, shear_failure_, softening_ && any_chi, shear_failure_ && any_phi);
   rule_ = elastic_unloading_ ? Unloading::Elastic : Unloading::Secant;
 }
@@ -131,7 +154,8 @@ inline void BondGlue::begin_pass() {
   if (is_wall_) return;
   SoftbondRuntime &rt = SoftbondRuntime::instance();
   if (rt.count_bonds) rt.bonds_intact = rt.bonds_softening = 0;
-  rt.installed_last = 0;
+  if (rt.install.pending) rt.installed_last = 0;
+  if (rt.sum_energy) rt.bond_elastic_J = rt.point_elastic_J = 0.0;
   if (estimate_dt_) dt_estimator_.begin(lmp_->atom->nmax);
 }
 
@@ -143,6 +167,13 @@ inline void BondGlue::end_pass() {
     int64_t local = rt.installed_last, total = 0;
     MPI_Allreduce(&local, &total, 1, MPI_LONG_LONG, MPI_SUM, lmp_->world);
     rt.installed_last = total;
+    if (lmp_->comm->me == 0) {
+      std::ostringstream s;
+      s << "fix softbond/install: installed " << total << " bonds (gap factor "
+        << rt.install.gap_factor << ", seed " << rt.install.seed << ")\n";
+      if (lmp_->screen) fputs(s.str().c_str(), lmp_->screen);
+      if (lmp_->logfile) fputs(s.str().c_str(), lmp_->logfile);
+    }
   }
   if (estimate_dt_) {
     dt_estimator_.report(lmp_, dt_safety_);
@@ -202,7 +233,7 @@ inline BondConstants BondGlue::constants(const PairFrame &f) const {
   BondConstants c = bond_constants_from_section(
       p_.radius_multiplier[t1][t2] * std::min(f.r1_m, f.r2_m), f.r1_m + f.r2_m,
       p_.modulus_Pa[t1][t2], p_.stiffness_ratio[t1][t2], p_.beta[t1][t2], p_.chi[t1][t2], 0.0);
-  c.tan_phi = std::tan(p_.friction_angle_deg[t1][t2] * kDegToRad);
+  c.tan_phi = tan_phi_[t1 * (lmp_->atom->ntypes + 1) + t2];
   return c;
 }
 
@@ -238,7 +269,8 @@ inline void BondGlue::apply(const PairFrame &f, const BondForces &b, ForceData &
   }
 }
 
-inline void BondGlue::record_break(const PairFrame &f, const BondForces &b) const {
+inline void BondGlue::record_break(const PairFrame &f, const BondForces &b,
+                                   const BondHistory &h) const {
   LAMMPS_NS::Atom *atom = lmp_->atom;
   BreakEvent e;
   e.step = lmp_->update->ntimestep;
@@ -253,6 +285,8 @@ inline void BondGlue::record_break(const PairFrame &f, const BondForces &b) cons
   }
   const int t1 = atom->type[f.p1], t2 = atom->type[f.p2];
   e.radius_m = p_.radius_multiplier[t1][t2] * std::min(f.r1_m, f.r2_m);
+  e.sigma_c_Pa = h.sigma_c_Pa;
+  e.tau_c_Pa = h.tau_c_Pa;
   e.info = b.info;
   SoftbondRuntime::instance().breaks.push_back(e);
 }
@@ -281,8 +315,10 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
   BondHistory h;
   std::memcpy(&h, slot, sizeof(BondHistory));
   SoftbondRuntime &rt = SoftbondRuntime::instance();
+  if (rt.sum_energy && kn_point > 0.0 && owns_pair(d)) add_point_energy(d, kn_point);
   if (h.state == kStateNone && !rt.install.pending) {
-    if (estimate_dt_ && kn_point > 0.0) add_timestep_stiffness(d, pair_frame(d, false), h, kn_point, ks_point);
+    if (estimate_dt_ && kn_point > 0.0)
+      add_timestep_stiffness(d, pair_frame(d, false), h, kn_point, ks_point);
     return;
   }
   const bool update = d.computeflag && d.shearupdate;
@@ -297,16 +333,48 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
     std::memcpy(slot, &h, sizeof(BondHistory));
     return;
   }
-  const BondForces b = kernel_(constants(f), h, f.k, rule_);
+  const BondConstants c = constants(f);
+  const BondForces b = kernel_(c, h, f.k, rule_);
   std::memcpy(slot, &h, sizeof(BondHistory));
+  if (rt.sum_energy && b.broke == BondBreak::None && owns_pair(d))
+    rt.bond_elastic_J +=
+        bond_elastic_energy_J(c, h, f.k.distance_m - h.ref_distance_m, b.normal_force_N);
   apply(f, b, i_forces, j_forces);
   d.has_force_update = true;
   if (b.broke != BondBreak::None) {
-    if (rt.record_breaks && owns_pair(d)) record_break(f, b);
-  } else if (rt.count_bonds && owns_pair(d)) {
-    ++rt.bonds_intact;
-    if (h.softened != 0.0) ++rt.bonds_softening;
+    if (rt.record_breaks && owns_pair(d)) record_break(f, b, h);
+  } else if (owns_pair(d)) {
+    if (rt.count_bonds) {
+      ++rt.bonds_intact;
+      if (h.softened != 0.0) ++rt.bonds_softening;
+    }
+    if (rt.collect_bonds) collect_bond(f, h);
   }
+}
+
+// Normal spring of a touching point contact: kn overlap^2 / 2 [J].
+inline void BondGlue::add_point_energy(const SurfacesCloseData &d, double kn_point) const {
+  const double overlap = d.radsum - std::sqrt(d.rsq);
+  if (overlap > 0.0) SoftbondRuntime::instance().point_elastic_J += 0.5 * kn_point * overlap * overlap;
+}
+
+inline void BondGlue::collect_bond(const PairFrame &f, const BondHistory &h) const {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  BondSegment s;
+  s.id1 = atom->tag[f.p1];
+  s.id2 = atom->tag[f.p2];
+  for (int a = 0; a < 3; ++a) {
+    s.x1_m[a] = atom->x[f.p1][a];
+    s.x2_m[a] = atom->x[f.p2][a];
+  }
+  s.softened = h.softened;
+  const BondConstants c = constants(f);
+  const double f_max = h.sigma_c_Pa * c.area_m2;
+  const double chi = softening_ ? c.chi : 0.0;
+  s.damage = h.softened != 0.0
+                 ? 1.0 - normal_envelope_N(h.delta_max_m, f_max, c.kn_N_per_m, chi) / f_max
+                 : 0.0;
+  SoftbondRuntime::instance().bonds.push_back(s);
 }
 
 inline void TimestepEstimator::report(LAMMPS_NS::LAMMPS *lmp, double safety) {

@@ -22,7 +22,18 @@ struct BreakEvent {
   double position_m[3];  // contact point x_c [m]
   double normal[3];      // unit bond axis n from id1 to id2 [-]
   double radius_m;       // bond radius Rbar [m]
+  double sigma_c_Pa;     // this bond's normal strength [Pa]
+  double tau_c_Pa;       // this bond's shear strength [Pa]
   BondBreakInfo info;    // forces, moments, stretch, rotation, energies at failure
+};
+
+// One intact bond for the bond-network output.
+struct BondSegment {
+  int id1, id2;          // atom IDs, id1 < id2
+  double x1_m[3];        // centre of particle id1 [m]
+  double x2_m[3];        // centre of particle id2 [m]
+  double softened;       // 1 once the softening branch was entered
+  double damage;         // 1 - F_env(delta_max)/F_max, 0 while elastic [-]
 };
 
 struct BondInstallRequest {
@@ -51,6 +62,15 @@ class SoftbondRuntime {
   int64_t bonds_intact = 0;
   int64_t bonds_softening = 0;
   int64_t installed_last = 0;
+
+  // Elastic energy of the last force evaluation (summed only on request).
+  bool sum_energy = false;
+  double bond_elastic_J = 0.0;   // normal, shear, bending and twist springs of intact bonds [J]
+  double point_elastic_J = 0.0;  // normal springs of touching point contacts [J]
+
+  // Intact bonds of one force evaluation (collected only on request).
+  bool collect_bonds = false;
+  std::vector<BondSegment> bonds;
 
   // Largest install gap used so far, relative to R1 + R2 [-]; enters the
   // contact distance factor.

@@ -1,5 +1,8 @@
 #include "softbond_fix_registry.h"
 
+#include "fix_softbond_cracks.h"
+#include "fix_softbond_energy.h"
+#include "fix_damping_local.h"
 #include "fix_softbond_install.h"
 #include "lammps.h"
 #include "modify.h"
@@ -17,7 +20,10 @@ LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 
 void register_fix_styles(LAMMPS_NS::LAMMPS *lmp) {
   auto &map = access::fix_map(*lmp->modify);
+  map["damping/local"] = &create_fix<FixDampingLocal>;
   map["softbond/install"] = &create_fix<FixSoftbondInstall>;
+  map["softbond/cracks"] = &create_fix<FixSoftbondCracks>;
+  map["softbond/energy"] = &create_fix<FixSoftbondEnergy>;
 }
 
 }  // namespace softbond

@@ -25,7 +25,7 @@
 namespace softbond {
 
 struct BondKinematics {
-  double normal[3];      // current unit normal n = (x2 - x1)/|x2 - x1| [-]
+  double normal[3];      // current unit normal n = (x2 - x1)/|x2 - x1| [-], |n| = 1 required
   double distance_m;     // current centre distance d [m]
   double dshear_m[3];    // shear displacement of 2 relative to 1 at the contact this step [m]
   double dtheta_rad[3];  // (w2 - w1) dt [rad]
@@ -71,11 +71,13 @@ inline double bond_normal_update_N(const BondConstants& c, BondHistory& h, doubl
   return force_N;
 }
 
-// Tilt + spin of the stored in-plane vectors to the current plane (spec section 4.4).
+// Tilt + spin of the stored in-plane vectors to the current plane (spec section 4.4); the
+// rotation is built once for both vectors. n and h.normal_old are unit vectors.
 template <bool Moments>
 inline void bond_rotate_history(BondHistory& h, const double n[3], double spin_rad) {
-  rotate_into_plane(h.shear_force_N, h.normal_old, n, spin_rad);
-  if (Moments) rotate_into_plane(h.bend_moment_Nm, h.normal_old, n, spin_rad);
+  const PlaneRotation r = make_plane_rotation(h.normal_old, n, spin_rad);
+  apply_plane_rotation(r, h.shear_force_N);
+  if (Moments) apply_plane_rotation(r, h.bend_moment_Nm);
 }
 
 // Twist and bending increments (spec section 4.2); without Moments both stay zero.
@@ -147,8 +149,7 @@ inline BondForces bond_step(const BondConstants& c, BondHistory& h, const BondKi
                             Unloading rule) {
   BondForces out{};
   if (!bond_is_active(h)) return out;
-  double n[3];
-  if (!unit_copy(k.normal, n)) copy3(h.normal_old, n);
+  const double* n = k.normal;  // unit by contract (BondKinematics)
   bond_rotate_history<Moments>(h, n, k.spin_rad);
   copy3(n, h.normal_old);
   const double chi = Softening ? c.chi : 0.0;

@@ -38,15 +38,63 @@ inline bool unit_copy(const double n[3], double out[3]) {
   return true;
 }
 
+// cos and sin of a small spin angle: Taylor series below 1e-3 rad (the next terms are
+// below 1e-21, under double rounding), libm above.
+inline void small_angle_cos_sin(double phi, double& c, double& s) {
+  if (std::fabs(phi) < 1e-3) {
+    const double p2 = phi * phi;
+    c = 1.0 - 0.5 * p2 + p2 * p2 / 24.0;
+    s = phi * (1.0 - p2 / 6.0 + p2 * p2 / 120.0);
+    return;
+  }
+  c = std::cos(phi);
+  s = std::sin(phi);
+}
+
+// The rotation of one step, built once and applied to every stored vector of a contact:
+// tilt from unit n_old to unit n_new, spin about n_new, re-projection (spec section 4.4).
+struct PlaneRotation {
+  double n[3];       // n_new [-]
+  double c;          // n_old . n_new [-]
+  double axb[3];     // n_old x n_new [-]
+  double inv_1pc;    // 1/(1 + c) [-]
+  bool tilt;         // false for (anti)parallel-degenerate tilt
+  bool spin;         // spin angle non-zero
+  double cs, sn;     // cos, sin of the spin angle [-]
+};
+
+inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_new[3],
+                                         double spin_rad) {
+  PlaneRotation r;
+  copy3(n_new, r.n);
+  r.c = dot3(n_old, n_new);
+  r.tilt = r.c > -1.0 + 1e-12;
+  cross3(n_old, n_new, r.axb);
+  r.inv_1pc = r.tilt ? 1.0 / (1.0 + r.c) : 0.0;
+  r.spin = spin_rad != 0.0;
+  small_angle_cos_sin(spin_rad, r.cs, r.sn);
+  return r;
+}
+
+inline void apply_plane_rotation(const PlaneRotation& r, double v[3]) {
+  if (r.tilt) {
+    double axbxv[3];
+    cross3(r.axb, v, axbxv);
+    const double w = dot3(r.axb, v) * r.inv_1pc;
+    for (int i = 0; i < 3; ++i) v[i] = r.c * v[i] + axbxv[i] + w * r.axb[i];
+  }
+  if (r.spin) rotate_about_axis(v, r.n, r.cs, r.sn);
+  project_out3(r.n, v);
+}
+
 // Spec section 4.4. spin_rad = ((w1 + w2)/2 . n) dt [rad]. The normals need not be exactly
 // unit (they are normalised here); a zero n_old skips the tilt, a zero n_new leaves v unchanged.
 inline void rotate_into_plane(double v[3], const double n_old[3], const double n_new[3],
                               double spin_rad) {
   double a[3], b[3];
   if (!unit_copy(n_new, b)) return;
-  if (unit_copy(n_old, a)) tilt(v, a, b);
-  if (spin_rad != 0.0) rotate_about_axis(v, b, std::cos(spin_rad), std::sin(spin_rad));
-  project_out3(b, v);
+  if (!unit_copy(n_old, a)) copy3(b, a);
+  apply_plane_rotation(make_plane_rotation(a, b, spin_rad), v);
 }
 
 }  // namespace softbond

@@ -1,7 +1,8 @@
 # Tests that run LIGGGHTS scenes through build/liggghts-softbond.
 file(GLOB LIGGGHTS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.cpp)
 add_executable(softbond_liggghts_tests scene_runner.cpp ${LIGGGHTS_TEST_SOURCES})
-target_link_libraries(softbond_liggghts_tests PRIVATE GTest::gtest_main)
+target_include_directories(softbond_liggghts_tests SYSTEM PRIVATE ${VTK_INCLUDE_DIR})
+target_link_libraries(softbond_liggghts_tests PRIVATE GTest::gtest_main ${VTK_LIBRARIES})
 target_compile_definitions(softbond_liggghts_tests PRIVATE
     SOFTBOND_EXECUTABLE="$<TARGET_FILE:liggghts-softbond>"
     SOFTBOND_SCENE_DIR="${CMAKE_CURRENT_LIST_DIR}/scenes"

@@ -25,17 +25,30 @@ static std::string test_dir_name() {
 
 static std::string quote(const std::string &s) { return "'" + s + "'"; }
 
+static SceneRun run_in(const std::string &dir, const std::string &scene, const Vars &vars,
+                       int nprocs, const std::string &executable);
+
 SceneRun run_scene(const std::string &scene, const Vars &vars, int nprocs,
                    const std::string &executable) {
   static int counter = 0;
-  SceneRun run;
   const fs::path dir = fs::path(SOFTBOND_TEST_WORK_DIR) /
                        (test_dir_name() + "-" + std::to_string(++counter));
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto &entry : fs::directory_iterator(SOFTBOND_SCENE_DIR))
     fs::copy(entry.path(), dir / entry.path().filename(), fs::copy_options::recursive);
-  run.dir = dir.string();
+  return run_in(dir.string(), scene, vars, nprocs, executable);
+}
+
+SceneRun run_scene_in(const std::string &dir, const std::string &scene, const Vars &vars,
+                      int nprocs) {
+  return run_in(dir, scene, vars, nprocs, "");
+}
+
+static SceneRun run_in(const std::string &dir, const std::string &scene, const Vars &vars,
+                       int nprocs, const std::string &executable) {
+  SceneRun run;
+  run.dir = dir;
   std::ostringstream cmd;
   cmd << "cd " << quote(run.dir) << " && ";
   if (nprocs > 1) cmd << "mpirun --allow-run-as-root --oversubscribe -np " << nprocs << " ";
@@ -69,6 +82,29 @@ std::vector<std::vector<double>> read_table(const std::string &path) {
     if (!row.empty() && s.eof()) rows.push_back(row);
   }
   return rows;
+}
+
+int CsvTable::col(const std::string &name) const {
+  for (size_t c = 0; c < header.size(); ++c)
+    if (header[c] == name) return static_cast<int>(c);
+  return -1;
+}
+
+CsvTable read_csv(const std::string &path) {
+  CsvTable t;
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line)) return t;
+  std::istringstream h(line);
+  std::string cell;
+  while (std::getline(h, cell, ',')) t.header.push_back(cell);
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    std::vector<double> row;
+    while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));
+    if (!row.empty()) t.rows.push_back(row);
+  }
+  return t;
 }
 
 std::vector<std::string> thermo_lines(const std::string &log_text) {

@@ -28,6 +28,18 @@ std::vector<std::vector<double>> read_table(const std::string &path);
 
 std::string read_text(const std::string &path);
 
+// A CSV file with a header row (e.g. the crack table of fix softbond/cracks).
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  int col(const std::string &name) const;  // -1 if absent
+};
+CsvTable read_csv(const std::string &path);
+
+// Runs a scene in an existing run directory (e.g. to continue from a restart).
+SceneRun run_scene_in(const std::string &dir, const std::string &scene, const Vars &vars,
+                      int nprocs = 1);
+
 // Thermo block lines (from the "Step" header to "Loop time") of a log.
 std::vector<std::string> thermo_lines(const std::string &log_text);
 

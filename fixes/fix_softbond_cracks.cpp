@@ -1,0 +1,369 @@
+#include "fix_softbond_cracks.h"
+
+#include <mpi.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "comm.h"
+#include "error.h"
+#include "update.h"
+
+namespace softbond {
+
+// A ParaView collection (.pvd) listing the files of a time series.
+class PvdSeries {
+ public:
+  explicit PvdSeries(std::string prefix) : prefix_(std::move(prefix)) {}
+  std::string add(int64_t step, double time_s) {
+    std::ostringstream name;
+    name << prefix_ << "_" << step << ".vtp";
+    entries_.push_back({time_s, name.str()});
+    write();
+    return name.str();
+  }
+
+ private:
+  void write() const {
+    std::ofstream out(prefix_ + ".pvd");
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+        << "  <Collection>\n";
+    out.precision(17);
+    for (const auto &e : entries_) {
+      const std::string base = e.second.substr(e.second.find_last_of('/') + 1);
+      out << "    <DataSet timestep=\"" << e.first << "\" part=\"0\" file=\"" << base << "\"/>\n";
+    }
+    out << "  </Collection>\n</VTKFile>\n";
+  }
+  std::string prefix_;
+  std::vector<std::pair<double, std::string>> entries_;
+};
+
+namespace {
+
+constexpr const char *kStyle = "fix softbond/cracks";
+constexpr int kPacked = 25;  // doubles per packed BreakEvent
+
+void pack(const BreakEvent &e, double *b) {
+  const double v[kPacked] = {double(e.step), e.time_s, double(e.id1), double(e.id2),
+                             double(e.mode), e.position_m[0], e.position_m[1], e.position_m[2],
+                             e.normal[0], e.normal[1], e.normal[2], e.radius_m,
+                             e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
+                             e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad,
+                             double(e.info.softened), e.info.released_J, e.info.dissipated_J,
+                             e.sigma_c_Pa, e.tau_c_Pa, 0, 0};
+  std::memcpy(b, v, sizeof(v));
+}
+
+BreakEvent unpack(const double *b) {
+  BreakEvent e{};
+  e.step = static_cast<int64_t>(b[0]);
+  e.time_s = b[1];
+  e.id1 = static_cast<int>(b[2]);
+  e.id2 = static_cast<int>(b[3]);
+  e.mode = static_cast<int>(b[4]);
+  for (int a = 0; a < 3; ++a) {
+    e.position_m[a] = b[5 + a];
+    e.normal[a] = b[8 + a];
+  }
+  e.radius_m = b[11];
+  e.sigma_c_Pa = b[21];
+  e.tau_c_Pa = b[22];
+  e.info = {b[12], b[13], b[14], b[15], b[16], b[17], b[18] != 0.0, b[19], b[20]};
+  return e;
+}
+
+// Gathers equal-sized records of n doubles from all ranks onto rank 0.
+std::vector<double> gather_to_root(MPI_Comm world, const std::vector<double> &local) {
+  int me, nprocs;
+  MPI_Comm_rank(world, &me);
+  MPI_Comm_size(world, &nprocs);
+  int count = static_cast<int>(local.size());
+  std::vector<int> counts(nprocs), displs(nprocs);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  for (int r = 0; r < nprocs; ++r) {
+    displs[r] = total;
+    total += counts[r];
+  }
+  std::vector<double> all(me == 0 ? total : 0);
+  MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+              MPI_DOUBLE, 0, world);
+  return all;
+}
+
+bool event_order(const BreakEvent &a, const BreakEvent &b) {
+  if (a.step != b.step) return a.step < b.step;
+  if (a.id1 != b.id1) return a.id1 < b.id1;
+  return a.id2 < b.id2;
+}
+
+}  // namespace
+
+FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg) {
+  vector_flag = 1;
+  size_vector = 6;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  parse(narg, arg);
+  if (comm->me == 0 && !csv_path_.empty()) {
+    std::ifstream probe(csv_path_);
+    const bool has_content = append_ && probe.good() && probe.peek() != EOF;
+    csv_ = fopen(csv_path_.c_str(), append_ ? "a" : "w");
+    if (!csv_) {
+      std::string msg = std::string(kStyle) + ": cannot open file '" + csv_path_ + "'";
+      error->one(FLERR, msg.c_str());
+    }
+    if (!has_content)
+      fprintf(csv_,
+              "step,time_s,id1,id2,mode,x_m,y_m,z_m,nx,ny,nz,radius_m,fn_N,fs_N,mb_Nm,mt_Nm,"
+              "delta_n_m,theta_rad,softened,released_J,dissipated_J,sigma_c_Pa,tau_c_Pa\n");
+  }
+  if (!vtk_prefix_.empty()) crack_series_ = new PvdSeries(vtk_prefix_);
+  if (!bond_prefix_.empty()) bond_series_ = new PvdSeries(bond_prefix_);
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  rt.record_breaks = true;
+  rt.count_bonds = true;
+  rt.breaks.clear();
+}
+
+FixSoftbondCracks::~FixSoftbondCracks() {
+  if (csv_) fclose(csv_);
+  delete crack_series_;
+  delete bond_series_;
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  rt.record_breaks = false;
+  rt.count_bonds = false;
+  rt.collect_bonds = false;
+}
+
+void FixSoftbondCracks::parse(int narg, char **arg) {
+  auto need = [&](int a, int n, const char *key) {
+    if (a + n >= narg) {
+      std::ostringstream s;
+      s << kStyle << ": keyword '" << key << "' needs " << n << " value(s)";
+      error->all(FLERR, s.str().c_str());
+    }
+  };
+  auto every = [&](const char *key, const char *text) {
+    const int n = atoi(text);
+    if (n < 1) {
+      std::ostringstream s;
+      s << kStyle << ": " << key << " interval = '" << text << "' is out of range; accepted >= 1";
+      error->all(FLERR, s.str().c_str());
+    }
+    return n;
+  };
+  for (int a = 3; a < narg;) {
+    const std::string key = arg[a];
+    if (key == "file") {
+      need(a, 1, "file");
+      csv_path_ = arg[a + 1];
+      a += 2;
+    } else if (key == "append") {
+      need(a, 1, "append");
+      append_ = std::string(arg[a + 1]) == "yes";
+      a += 2;
+    } else if (key == "vtk" || key == "bonds") {
+      need(a, 2, key.c_str());
+      (key == "vtk" ? vtk_prefix_ : bond_prefix_) = arg[a + 1];
+      (key == "vtk" ? vtk_every_ : bond_every_) = every(key.c_str(), arg[a + 2]);
+      a += 3;
+    } else {
+      std::ostringstream s;
+      s << kStyle << ": unknown keyword '" << key << "'; accepted keywords: file append vtk bonds";
+      error->all(FLERR, s.str().c_str());
+    }
+  }
+}
+
+int FixSoftbondCracks::setmask() {
+  return LAMMPS_NS::FixConst::END_OF_STEP | LAMMPS_NS::FixConst::PRE_FORCE;
+}
+
+void FixSoftbondCracks::init() {
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  rt.record_breaks = true;
+  rt.count_bonds = true;
+}
+
+double FixSoftbondCracks::sim_time_s() const { return update->get_cur_time() + time_offset_s_; }
+
+void FixSoftbondCracks::setup(int) {
+  if (restart_step_ >= 0) {
+    const double lost = update->atime + (restart_step_ - update->atimestep) * update->dt;
+    time_offset_s_ = restart_time_s_ - lost;
+    restart_step_ = -1;
+  }
+  collect();
+  if (bond_series_ && output_step(bond_every_)) write_bond_vtk();
+}
+
+bool FixSoftbondCracks::output_step(int every) const {
+  return every > 0 && update->ntimestep % every == 0;
+}
+
+void FixSoftbondCracks::pre_force(int) {
+  SoftbondRuntime::instance().collect_bonds = bond_series_ && output_step(bond_every_);
+}
+
+void FixSoftbondCracks::end_of_step() {
+  collect();
+  if (crack_series_ && output_step(vtk_every_)) write_crack_vtk();
+  if (bond_series_ && output_step(bond_every_)) write_bond_vtk();
+}
+
+// Moves the break events of all ranks to rank 0, in (step, id1, id2) order,
+// so the table does not depend on the MPI layout.
+void FixSoftbondCracks::collect() {
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  std::vector<double> local(rt.breaks.size() * kPacked);
+  for (size_t e = 0; e < rt.breaks.size(); ++e) pack(rt.breaks[e], &local[e * kPacked]);
+  rt.breaks.clear();
+  const std::vector<double> all = gather_to_root(world, local);
+  std::vector<BreakEvent> events;
+  for (size_t k = 0; k < all.size(); k += kPacked) {
+    events.push_back(unpack(&all[k]));
+    events.back().time_s += time_offset_s_;
+  }
+  std::sort(events.begin(), events.end(), event_order);
+  for (const auto &e : events) (e.mode == 1 ? n_tensile_ : n_shear_) += 1.0;
+  MPI_Bcast(&n_tensile_, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&n_shear_, 1, MPI_DOUBLE, 0, world);
+  if (comm->me != 0) return;
+  write_csv(events);
+  if (crack_series_) all_.insert(all_.end(), events.begin(), events.end());
+}
+
+void FixSoftbondCracks::write_csv(const std::vector<BreakEvent> &events) {
+  if (!csv_) return;
+  for (const auto &e : events) {
+    fprintf(csv_, "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,", (long long)e.step,
+            e.time_s, e.id1, e.id2, e.mode, e.position_m[0], e.position_m[1], e.position_m[2],
+            e.normal[0], e.normal[1], e.normal[2], e.radius_m);
+    fprintf(csv_, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g\n",
+            e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
+            e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad, e.info.softened ? 1 : 0,
+            e.info.released_J, e.info.dissipated_J, e.sigma_c_Pa, e.tau_c_Pa);
+  }
+  fflush(csv_);
+}
+
+void FixSoftbondCracks::write_crack_vtk() {
+  if (comm->me != 0) return;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
+  auto mode = vtkSmartPointer<vtkIntArray>::New();
+  auto normal = vtkSmartPointer<vtkDoubleArray>::New();
+  auto radius = vtkSmartPointer<vtkDoubleArray>::New();
+  auto step = vtkSmartPointer<vtkIntArray>::New();
+  auto energy = vtkSmartPointer<vtkDoubleArray>::New();
+  mode->SetName("mode");
+  normal->SetName("normal");
+  normal->SetNumberOfComponents(3);
+  radius->SetName("radius");
+  step->SetName("step");
+  energy->SetName("released_J");
+  for (const auto &e : all_) {
+    const vtkIdType id = points->InsertNextPoint(e.position_m);
+    verts->InsertNextCell(1, &id);
+    mode->InsertNextValue(e.mode);
+    normal->InsertNextTuple(e.normal);
+    radius->InsertNextValue(e.radius_m);
+    step->InsertNextValue(static_cast<int>(e.step));
+    energy->InsertNextValue(e.info.released_J);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  for (vtkDataArray *a : {static_cast<vtkDataArray *>(mode), static_cast<vtkDataArray *>(normal),
+                          static_cast<vtkDataArray *>(radius), static_cast<vtkDataArray *>(step),
+                          static_cast<vtkDataArray *>(energy)})
+    poly->GetPointData()->AddArray(a);
+  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  writer->SetFileName(crack_series_->add(update->ntimestep, sim_time_s()).c_str());
+  writer->SetInputData(poly);
+  writer->Write();
+}
+
+void FixSoftbondCracks::write_bond_vtk() {
+  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  constexpr int n = 10;
+  std::vector<double> local(rt.bonds.size() * n);
+  for (size_t b = 0; b < rt.bonds.size(); ++b) {
+    const BondSegment &s = rt.bonds[b];
+    const double v[n] = {s.x1_m[0], s.x1_m[1], s.x1_m[2], s.x2_m[0], s.x2_m[1],
+                         s.x2_m[2], s.softened, s.damage, double(s.id1), double(s.id2)};
+    std::memcpy(&local[b * n], v, sizeof(v));
+  }
+  rt.bonds.clear();
+  rt.collect_bonds = false;
+  const std::vector<double> all = gather_to_root(world, local);
+  if (comm->me != 0) return;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto softened = vtkSmartPointer<vtkIntArray>::New();
+  auto damage = vtkSmartPointer<vtkDoubleArray>::New();
+  softened->SetName("softened");
+  damage->SetName("damage");
+  for (size_t k = 0; k < all.size(); k += n) {
+    const vtkIdType ids[2] = {points->InsertNextPoint(&all[k]), points->InsertNextPoint(&all[k + 3])};
+    lines->InsertNextCell(2, ids);
+    softened->InsertNextValue(static_cast<int>(all[k + 6]));
+    damage->InsertNextValue(all[k + 7]);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  poly->GetCellData()->AddArray(softened);
+  poly->GetCellData()->AddArray(damage);
+  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+  writer->SetFileName(bond_series_->add(update->ntimestep, sim_time_s()).c_str());
+  writer->SetInputData(poly);
+  writer->Write();
+}
+
+double FixSoftbondCracks::compute_vector(int k) {
+  const SoftbondRuntime &rt = SoftbondRuntime::instance();
+  double local[2] = {double(rt.bonds_intact), double(rt.bonds_softening)}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  switch (k) {
+    case 0: return global[0];
+    case 1: return global[1];
+    case 2: return n_tensile_;
+    case 3: return n_shear_;
+    case 4: return n_tensile_ + n_shear_;
+    default: return double(rt.installed_last);
+  }
+}
+
+void FixSoftbondCracks::write_restart(FILE *fp) {
+  if (comm->me != 0) return;
+  const double list[4] = {n_tensile_, n_shear_, double(update->ntimestep), sim_time_s()};
+  const int size = sizeof(list);
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(list, sizeof(list), 1, fp);
+}
+
+void FixSoftbondCracks::restart(char *buf) {
+  const double *list = reinterpret_cast<const double *>(buf);
+  n_tensile_ = list[0];
+  n_shear_ = list[1];
+  restart_step_ = list[2];
+  restart_time_s_ = list[3];
+}
+
+}  // namespace softbond

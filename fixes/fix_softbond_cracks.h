@@ -1,0 +1,68 @@
+// fix ID all softbond/cracks [file F.csv] [append yes|no] [vtk PREFIX N]
+//                            [bonds PREFIX N]
+//
+// Records every softbond break exactly once as a micro-crack (mode 1 =
+// tensile by Ma & Huang Eq. 1, 2 = shear by Eq. 2), also with newton off,
+// pairs straddling ranks and across restarts.  Documentation:
+// doc/fix_softbond_cracks.md.
+//   file F      CSV table of cracks (one row per crack, header with units)
+//   append yes  append to an existing table (continuing a restarted run)
+//   vtk P N     every N steps write P_<step>.vtp (all cracks so far, as
+//               points with arrays mode, normal, radius, step, ...) and P.pvd
+//   bonds P N   every N steps write P_<step>.vtp with the intact bonds as
+//               lines (arrays state, damage, softened) and P.pvd
+// Global vector (thermo: f_ID[k]): 1 intact bonds, 2 bonds in softening,
+// 3 tensile cracks, 4 shear cracks, 5 all cracks, 6 bonds installed.
+#ifndef SOFTBOND_FIX_SOFTBOND_CRACKS_H
+#define SOFTBOND_FIX_SOFTBOND_CRACKS_H
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fix.h"
+#include "softbond_runtime.h"
+
+namespace softbond {
+
+class PvdSeries;
+
+class FixSoftbondCracks : public LAMMPS_NS::Fix {
+ public:
+  FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
+  ~FixSoftbondCracks() override;
+  int setmask() override;
+  void init() override;
+  void setup(int vflag) override;
+  void pre_force(int vflag) override;
+  void end_of_step() override;
+  double compute_vector(int n) override;
+  void write_restart(FILE *fp) override;
+  void restart(char *buf) override;
+
+ private:
+  void parse(int narg, char **arg);
+  void collect();
+  void write_csv(const std::vector<BreakEvent> &events);
+  void write_crack_vtk();
+  void write_bond_vtk();
+  bool output_step(int every) const;
+
+  std::string csv_path_;
+  bool append_ = false;
+  FILE *csv_ = nullptr;
+  std::string vtk_prefix_, bond_prefix_;
+  int vtk_every_ = 0, bond_every_ = 0;
+  std::vector<BreakEvent> all_;  // rank 0: every crack so far (for VTK)
+  double n_tensile_ = 0, n_shear_ = 0;
+  // LIGGGHTS does not restore the simulation time from a restart file; the
+  // fix stores (step, time) and adds the difference to every later crack.
+  double restart_step_ = -1, restart_time_s_ = 0, time_offset_s_ = 0;
+  double sim_time_s() const;
+  PvdSeries *crack_series_ = nullptr;
+  PvdSeries *bond_series_ = nullptr;
+};
+
+}  // namespace softbond
+
+#endif

@@ -1,0 +1,231 @@
+// Bad input stops a scene before its first step with a message that names
+// the style, the keyword or property, the offending value and the accepted
+// range (issue: input validation).  Property values and pair_style keywords
+// reach two_particle.in through -var; what -var cannot reach there (a
+// missing or extra property, the atom style, newton, fix softbond/install
+// keywords) goes through scenes/bad_input.in.
+//
+// "Before the first step": every check fires at a command (pair_style, fix)
+// or in the init of the first run, the "run 0" that installs the bonds, and
+// init precedes that run's setup.  So a scene stopped in time has printed no
+// "Setting up run", no thermo "Step" header and no "Loop time" line at all
+// (run 0 prints all three too, so this is stricter than "the motion run did
+// not start"), and the motion output that fix print opens after run 0 does
+// not exist.  The control test checks that the same scenes without a bad
+// value do print them.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <initializer_list>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+#include "scene_runner.h"
+
+using softbond_test::run_scene;
+using softbond_test::SceneRun;
+using softbond_test::thermo_lines;
+using softbond_test::Vars;
+
+namespace {
+
+int count_lines_starting_with(const std::string &text, const std::string &prefix) {
+  std::istringstream s(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(s, line))
+    if (line.rfind(prefix, 0) == 0) ++n;
+  return n;
+}
+
+// The first "ERROR" line.  libliggghts sometimes appends a "Tip of the day"
+// line of garbage after it (a freed string, Error::all), so only this line
+// is inspected.
+std::string error_line(const std::string &screen) {
+  std::istringstream s(screen);
+  std::string line;
+  while (std::getline(s, line))
+    if (line.rfind("ERROR", 0) == 0) return line;
+  return "";
+}
+
+// A two_particle.in run holding the pair still for 10 steps, plus overrides.
+SceneRun two_particle(Vars vars) {
+  vars.insert(vars.begin(), {{"motion", "hold"}, {"steps", "10"}, {"every", "1"}});
+  return run_scene("two_particle.in", vars);
+}
+
+SceneRun bad_input(const Vars &vars) { return run_scene("bad_input.in", vars); }
+
+// Non-zero exit, an ERROR line holding every part, and no run set up.
+void expect_rejected_before_first_step(const SceneRun &run,
+                                       std::initializer_list<std::string> parts) {
+  EXPECT_NE(run.exit_code, 0) << run.screen;
+  const std::string line = error_line(run.screen);
+  ASSERT_FALSE(line.empty()) << "no ERROR line:\n" << run.screen;
+  for (const std::string &part : parts)
+    EXPECT_NE(line.find(part), std::string::npos) << "'" << part << "' not in: " << line;
+  EXPECT_EQ(count_lines_starting_with(run.screen, "Setting up run"), 0) << run.screen;
+  EXPECT_TRUE(thermo_lines(run.screen).empty()) << run.screen;
+  EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 0) << run.screen;
+  EXPECT_FALSE(std::filesystem::exists(run.file("motion.txt")));
+  std::cout << "[ message  ] " << line << "\n";
+}
+
+}  // namespace
+
+TEST(BadInput, ScenesWithoutBadValuesRunBothRunsToCompletion) {
+  for (const SceneRun &run : {two_particle({}), bad_input({})}) {
+    EXPECT_EQ(run.exit_code, 0) << run.screen;
+    EXPECT_TRUE(error_line(run.screen).empty()) << run.screen;
+    EXPECT_EQ(count_lines_starting_with(run.screen, "Setting up run"), 2) << run.screen;
+    EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 2) << run.screen;
+    EXPECT_FALSE(thermo_lines(run.screen).empty());
+  }
+}
+
+// --- cohesion softbond properties -----------------------------------------
+
+TEST(BadInput, MissingShearStrengthStopsBeforeFirstStepNamingPropertyAndRange) {
+  // bond_properties.in defines bondShearStrength as fix b5.
+  expect_rejected_before_first_step(
+      bad_input({{"omit", "b5"}}),
+      {"cohesion softbond", "required property 'bondShearStrength'", "is missing",
+       "accepted range > 0"});
+}
+
+TEST(BadInput, ZeroTensileStrengthStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"sigma", "0"}}),
+      {"cohesion softbond", "bondTensileStrength[1][1] = 0 Pa", "accepted range > 0"});
+}
+
+TEST(BadInput, NegativeTensileStrengthStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"sigma", "-15e6"}}),
+      {"cohesion softbond", "bondTensileStrength[1][1] = -1.5e+07 Pa", "accepted range > 0"});
+}
+
+TEST(BadInput, ZeroShearStrengthStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"tau", "0"}}),
+      {"cohesion softbond", "bondShearStrength[1][1] = 0 Pa", "accepted range > 0"});
+}
+
+TEST(BadInput, NegativeShearStrengthStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"tau", "-5e6"}}),
+      {"cohesion softbond", "bondShearStrength[1][1] = -5e+06 Pa", "accepted range > 0"});
+}
+
+TEST(BadInput, NegativeTensileStrengthSDStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"sigsd", "-1e6"}}),
+      {"cohesion softbond", "bondTensileStrengthSD[1][1] = -1e+06 Pa", "accepted range >= 0"});
+}
+
+TEST(BadInput, NegativeShearStrengthSDStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"tausd", "-1e6"}}),
+      {"cohesion softbond", "bondShearStrengthSD[1][1] = -1e+06 Pa", "accepted range >= 0"});
+}
+
+TEST(BadInput, NegativeSofteningCoefficientStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"chi", "-0.5"}}),
+      {"cohesion softbond", "bondSofteningCoefficient[1][1] = -0.5", "accepted range >= 0"});
+}
+
+TEST(BadInput, ZeroBondStiffnessRatioStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"kappab", "0"}}),
+      {"cohesion softbond", "bondStiffnessRatio[1][1] = 0", "accepted range > 0"});
+}
+
+TEST(BadInput, NegativeBondStiffnessRatioStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"kappab", "-4"}}),
+      {"cohesion softbond", "bondStiffnessRatio[1][1] = -4", "accepted range > 0"});
+}
+
+TEST(BadInput, ZeroBondRadiusMultiplierStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      bad_input({{"prop", "bondRadiusMultiplier"}, {"value", "0"}}),
+      {"cohesion softbond", "bondRadiusMultiplier[1][1] = 0", "accepted range > 0"});
+}
+
+TEST(BadInput, NegativeBondRadiusMultiplierStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      bad_input({{"prop", "bondRadiusMultiplier"}, {"value", "-1"}}),
+      {"cohesion softbond", "bondRadiusMultiplier[1][1] = -1", "accepted range > 0"});
+}
+
+TEST(BadInput, BondMomentFactorAboveOneStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      bad_input({{"prop", "bondMomentFactor"}, {"value", "1.5"}}),
+      {"cohesion softbond", "bondMomentFactor[1][1] = 1.5", "accepted range [0, 1]"});
+}
+
+TEST(BadInput, NegativeBondMomentFactorStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      bad_input({{"prop", "bondMomentFactor"}, {"value", "-0.1"}}),
+      {"cohesion softbond", "bondMomentFactor[1][1] = -0.1", "accepted range [0, 1]"});
+}
+
+// --- model pfc/linear properties ------------------------------------------
+
+TEST(BadInput, ZeroPointStiffnessRatioStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"kappa", "0"}}),
+      {"model pfc/linear", "pfcStiffnessRatio[1][1] = 0", "accepted range > 0"});
+}
+
+TEST(BadInput, NegativePointStiffnessRatioStopsBeforeFirstStepNamingPropertyValueAndRange) {
+  expect_rejected_before_first_step(
+      two_particle({{"kappa", "-4"}}),
+      {"model pfc/linear", "pfcStiffnessRatio[1][1] = -4", "accepted range > 0"});
+}
+
+// --- set-up the bond model cannot run with --------------------------------
+
+TEST(BadInput, AtomStyleWithoutRadiusAndOmegaStopsBeforeFirstStepNamingStyleAndAcceptedStyles) {
+  // atomic has neither radius nor omega; masses instead of 'set diameter'.
+  expect_rejected_before_first_step(
+      bad_input({{"atomstyle", "atomic"}, {"atomprops", "mass * 0.01"}}),
+      {"cohesion softbond", "atom_style atomic", "radius", "omega",
+       "accepted: an atom style with radius, rmass and omega"});
+}
+
+TEST(BadInput, NewtonOnStopsBeforeFirstStepNamingSettingValueAndAcceptedValue) {
+  expect_rejected_before_first_step(
+      bad_input({{"newton", "on"}}),
+      {"cohesion softbond", "newton pair = on", "accepted: off"});
+}
+
+TEST(BadInput, UnknownPairStyleKeywordStopsBeforeFirstStepNamingKeywordAndAcceptedKeywords) {
+  expect_rejected_before_first_step(
+      two_particle({{"extra", "bogus on"}}),
+      {"pair_style gran cohesion softbond", "unknown keyword 'bogus'", "accepted keywords:",
+       " moments ", " shearFailure ", " softening", " elasticUnloading ", " dtSafety "});
+}
+
+// --- fix softbond/install -------------------------------------------------
+
+TEST(BadInput, InstallGapAboveRangeStopsBeforeFirstStepNamingKeywordValueAndRange) {
+  expect_rejected_before_first_step(
+      bad_input({{"install", "gap 0.1"}}),
+      {"fix softbond/install", "gap = 0.1", "accepted range [0, 0.04]"});
+}
+
+TEST(BadInput, NegativeInstallGapStopsBeforeFirstStepNamingKeywordValueAndRange) {
+  expect_rejected_before_first_step(
+      bad_input({{"install", "gap -0.01"}}),
+      {"fix softbond/install", "gap = -0.01", "accepted range [0, 0.04]"});
+}
+
+TEST(BadInput, UnknownInstallKeywordStopsBeforeFirstStepNamingKeywordAndAcceptedKeywords) {
+  expect_rejected_before_first_step(
+      bad_input({{"install", "bogus 1"}}),
+      {"fix softbond/install", "unknown keyword 'bogus'", "accepted keywords: gap seed"});
+}

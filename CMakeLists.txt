@@ -10,7 +10,14 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG" CACHE STRING "Release flags")
+
+# x86-64-v3 (AVX2, FMA: every x86 server CPU since 2015) cuts the bond
+# kernel's instruction count by ~15 %; set -DSOFTBOND_ARCH= for older CPUs.
+set(SOFTBOND_ARCH "x86-64-v3" CACHE STRING "-march value for this project's code (empty: none)")
+if(SOFTBOND_ARCH)
+  add_compile_options(-march=${SOFTBOND_ARCH})
+endif()
 
 option(SOFTBOND_UNIT_ONLY "Build only the pure-physics unit tests (no LIGGGHTS)" OFF)
 

@@ -60,6 +60,16 @@ struct BondProperties {
   double **friction_angle_deg = nullptr;
 };
 
+// Per type pair constants of the bond law, prepared once per run.
+struct PairParams {
+  double modulus_Pa;           // Ebar_c [Pa]
+  double inv_stiffness_ratio;  // 1/kappabar [-]
+  double radius_multiplier;    // lambdabar [-]
+  double beta;                 // moment contribution factor [-]
+  double chi;                  // softening coefficient [-]
+  double tan_phi;              // tan of the bond friction angle [-]
+};
+
 // Kinematics of a pair in the canonical frame (particle 1 = lower atom ID).
 struct PairFrame {
   int p1, p2;       // local/ghost indices of particles 1 and 2
@@ -151,7 +161,9 @@ class BondGlue {
   double dt_safety_ = 0.8;
   BondProperties p_;
   BondKernel kernel_ = nullptr;
-  std::vector<double> tan_phi_;  // tan(friction angle) per type pair, (ntypes+1)^2 [-]
+  std::vector<PairParams> pair_params_;  // (ntypes+1)^2, row-major by type
+  int ntypes1_ = 0;                     // ntypes + 1
+  SoftbondRuntime *rt_ = &SoftbondRuntime::instance();
   Unloading rule_ = Unloading::Secant;
   bool estimate_dt_ = false;
   TimestepEstimator dt_estimator_;

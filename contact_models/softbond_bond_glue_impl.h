@@ -125,10 +125,13 @@ inline void BondGlue::choose_kernel() {
       any_chi = any_chi || p_.chi[a][b] > 0.0;
       any_phi = any_phi || p_.friction_angle_deg[a][b] > 0.0;
     }
-  tan_phi_.assign((n + 1) * (n + 1), 0.0);
+  ntypes1_ = n + 1;
+  pair_params_.assign(ntypes1_ * ntypes1_, PairParams{});
   for (int a = 1; a <= n; ++a)
     for (int b = 1; b <= n; ++b)
-      tan_phi_[a * (n + 1) + b] = std::tan(p_.friction_angle_deg[a][b] * kDegToRad);
+      pair_params_[a * ntypes1_ + b] = {p_.modulus_Pa[a][b], 1.0 / p_.stiffness_ratio[a][b],
+                                        p_.radius_multiplier[a][b], p_.beta[a][b], p_.chi[a][b],
+                                        std::tan(p_.friction_angle_deg[a][b] * kDegToRad)};
   kernel_ = select_kernel(moments_, shear_failure_, softening_ && any_chi, shear_failure_ && any_phi);
   rule_ = elastic_unloading_ ? Unloading::Elastic : Unloading::Secant;
 }
@@ -198,9 +201,10 @@ inline PairFrame BondGlue::pair_frame(const SurfacesCloseData &d, bool update) c
   f.r2_m = atom->radius[f.p2];
   const double sign = f.i_is_1 ? -1.0 : 1.0;  // delta = x_i - x_j; x2 - x1 = sign*delta
   const double dist = std::sqrt(d.rsq);
+  const double scale = sign / dist;
   BondKinematics &k = f.k;
   k.distance_m = dist;
-  for (int a = 0; a < 3; ++a) k.normal[a] = sign * d.delta[a] / dist;
+  for (int a = 0; a < 3; ++a) k.normal[a] = scale * d.delta[a];
   const double half_gap = 0.5 * (dist - f.r1_m - f.r2_m);
   f.arm1_m = f.r1_m + half_gap;
   f.arm2_m = f.r2_m + half_gap;
@@ -229,12 +233,10 @@ inline PairFrame BondGlue::pair_frame(const SurfacesCloseData &d, bool update) c
 }
 
 inline BondConstants BondGlue::constants(const PairFrame &f) const {
-  const int t1 = lmp_->atom->type[f.p1], t2 = lmp_->atom->type[f.p2];
-  BondConstants c = bond_constants_from_section(
-      p_.radius_multiplier[t1][t2] * std::min(f.r1_m, f.r2_m), f.r1_m + f.r2_m,
-      p_.modulus_Pa[t1][t2], p_.stiffness_ratio[t1][t2], p_.beta[t1][t2], p_.chi[t1][t2], 0.0);
-  c.tan_phi = tan_phi_[t1 * (lmp_->atom->ntypes + 1) + t2];
-  return c;
+  const int *type = lmp_->atom->type;
+  const PairParams &q = pair_params_[type[f.p1] * ntypes1_ + type[f.p2]];
+  return bond_constants_prepared(q.radius_multiplier * std::min(f.r1_m, f.r2_m), f.r1_m + f.r2_m,
+                                 q.modulus_Pa, q.inv_stiffness_ratio, q.beta, q.chi, q.tan_phi);
 }
 
 inline bool BondGlue::try_install(BondHistory &h, const PairFrame &f) {
@@ -314,7 +316,7 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
   double *slot = &d.contact_history[history_offset_];
   BondHistory h;
   std::memcpy(&h, slot, sizeof(BondHistory));
-  SoftbondRuntime &rt = SoftbondRuntime::instance();
+  SoftbondRuntime &rt = *rt_;
   if (rt.sum_energy && kn_point > 0.0 && owns_pair(d)) add_point_energy(d, kn_point);
   if (h.state == kStateNone && !rt.install.pending) {
     if (estimate_dt_ && kn_point > 0.0)

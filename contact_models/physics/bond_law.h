@@ -141,14 +141,25 @@ inline void bond_fill_forces(const BondHistory& h, const double n[3], double nor
   axpy3(-normal_force_N, n, out.force_on_2_N);
 }
 
+inline void bond_zero_forces(BondForces& out) {
+  out.normal_force_N = 0.0;
+  zero3(out.shear_force_N);
+  zero3(out.moment_Nm);
+  zero3(out.force_on_2_N);
+}
+
 // One step of the bond law. Moments: bending/twist springs (else zero moments, theta = 0).
 // ShearFailure: Eq. 2 is checked. Softening: chi from c (else chi = 0, the brittle PFC bond that
 // breaks at F_max). Coulomb: shear strength tau_c - sigma tan(phi) instead of tau_c.
 template <bool Moments, bool ShearFailure, bool Softening, bool Coulomb>
 inline BondForces bond_step(const BondConstants& c, BondHistory& h, const BondKinematics& k,
                             Unloading rule) {
-  BondForces out{};
-  if (!bond_is_active(h)) return out;
+  BondForces out;
+  out.broke = BondBreak::None;
+  if (!bond_is_active(h)) {
+    bond_zero_forces(out);
+    return out;
+  }
   const double* n = k.normal;  // unit by contract (BondKinematics)
   bond_rotate_history<Moments>(h, n, k.spin_rad);
   copy3(n, h.normal_old);
@@ -165,6 +176,7 @@ inline BondForces bond_step(const BondConstants& c, BondHistory& h, const BondKi
     bond_fill_forces(h, n, force_N, out);
     return out;
   }
+  bond_zero_forces(out);  // a broken bond carries nothing from this step on (spec §5.4)
   out.info = bond_break_info(c, h, delta_n_m, theta_rad, force_N);
   bond_break(h, out.broke);
   return out;

@@ -76,15 +76,29 @@ inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_n
   return r;
 }
 
+// Works on local copies so that the compiler need not assume v aliases r.
 inline void apply_plane_rotation(const PlaneRotation& r, double v[3]) {
+  double x = v[0], y = v[1], z = v[2];
+  const double n0 = r.n[0], n1 = r.n[1], n2 = r.n[2];
   if (r.tilt) {
-    double axbxv[3];
-    cross3(r.axb, v, axbxv);
-    const double w = dot3(r.axb, v) * r.inv_1pc;
-    for (int i = 0; i < 3; ++i) v[i] = r.c * v[i] + axbxv[i] + w * r.axb[i];
+    const double a0 = r.axb[0], a1 = r.axb[1], a2 = r.axb[2];
+    const double w = (a0 * x + a1 * y + a2 * z) * r.inv_1pc;
+    const double tx = r.c * x + (a1 * z - a2 * y) + w * a0;
+    const double ty = r.c * y + (a2 * x - a0 * z) + w * a1;
+    const double tz = r.c * z + (a0 * y - a1 * x) + w * a2;
+    x = tx, y = ty, z = tz;
   }
-  if (r.spin) rotate_about_axis(v, r.n, r.cs, r.sn);
-  project_out3(r.n, v);
+  if (r.spin) {
+    const double kv = (n0 * x + n1 * y + n2 * z) * (1.0 - r.cs);
+    const double sx = x * r.cs + (n1 * z - n2 * y) * r.sn + n0 * kv;
+    const double sy = y * r.cs + (n2 * x - n0 * z) * r.sn + n1 * kv;
+    const double sz = z * r.cs + (n0 * y - n1 * x) * r.sn + n2 * kv;
+    x = sx, y = sy, z = sz;
+  }
+  const double vn = n0 * x + n1 * y + n2 * z;  // re-projection onto the plane
+  v[0] = x - vn * n0;
+  v[1] = y - vn * n1;
+  v[2] = z - vn * n2;
 }
 
 // Spec section 4.4. spin_rad = ((w1 + w2)/2 . n) dt [rad]. The normals need not be exactly

@@ -148,9 +148,11 @@ def make_run_dir(root, with_shear=True, with_particles=True):
     write_crack_vtp(os.path.join(root, "cracks_000000.vtp"), [], with_verts=False)
     write_crack_vtp(os.path.join(root, "cracks_001000.vtp"), t, step_type="Int32")
     write_crack_vtp(os.path.join(root, "cracks_002000.vtp"), t + s)
+    # timestep = simulated time in s, as fix softbond/cracks writes it
+    # (dt = 1e-7 s); the step comes from the file name.
     write_pvd(os.path.join(root, "cracks.pvd"),
-              [(0, "cracks_000000.vtp"), (1000, "cracks_001000.vtp"),
-               (2000, "cracks_002000.vtp")])
+              [(0.0, "cracks_000000.vtp"), (1e-4, "cracks_001000.vtp"),
+               (2e-4, "cracks_002000.vtp")])
     if with_particles:
         pdir = os.path.join(root, "particles")
         os.makedirs(pdir)
@@ -224,9 +226,9 @@ def read_png(path):
 
 
 # Colour classes.  Tensile discs are drawn (0,0,1) and shear (0,0.7,0); the
-# lighting (ambient 0.35 + diffuse 0.65 * cos) darkens faces turned away
-# from the light, and the particles in front (light grey, opacity 0.1, a
-# few layers) lift r,g,b by up to ~0.1*200 per layer.  So a "clearly blue"
+# headlight (ambient 0.3 + diffuse 0.7 * cos) darkens discs seen obliquely,
+# and the particles in front (light grey, opacity <= 0.1, a few layers)
+# lift r,g,b by up to ~0.1*200 per layer.  So a "clearly blue"
 # pixel is required to have b >= 100 (well above dark/shaded grey) and r,g
 # <= 90 (white/grey background pixels have r = g = b >= ~150), and b must
 # dominate both other channels by 1.5x (rules out grey and anti-aliased

@@ -1,0 +1,216 @@
+"""Interactive ParaView view of a LIGGGHTS crack run (time series).
+
+    CRACKS_RUN_DIR=/path/to/run paraview --script=post/paraview/cracks_view.py
+
+(or, from the ParaView GUI: View > Python Shell > Run Script, after setting
+CRACKS_RUN_DIR before starting paraview; under pvpython/pvbatch the run
+directory may also be given as the first argument.)
+
+Opens RUN_DIR/cracks.pvd (all output steps as one time series) with each
+crack drawn as a thin disc (cylinder glyph, radius = bond radius, height
+0.1 * radius, axis = crack normal), coloured by mode (tensile blue, shear
+green), a per-time-step count annotation, and -- if present -- the particle
+files RUN_DIR/particles/particles_<step>.vtk as faint grey spheres, put on
+the same time axis as the cracks.  Use the VCR toolbar / time slider to step
+through the run.
+
+Optional environment variables:
+  CRACKS_SAVE_STATE=FILE.pvsm   also save the set-up as a ParaView state file
+                                (open later with File > Load State, or
+                                paraview --state=FILE.pvsm)
+  CRACKS_SCREENSHOT=FILE.png    save a screenshot of the last time step
+                                (useful with pvbatch; see README.md)
+"""
+
+import glob
+import os
+import sys
+import tempfile
+
+from paraview import simple as pvs
+
+
+def _here():
+    """Directory of this script (to import crack_common next to it).
+
+    ``paraview --script=`` executes the file without setting __file__, so
+    also look at $CRACKS_PV_DIR and at the --script option on the command
+    line (sys.argv, or /proc/self/cmdline of the GUI process)."""
+    cands = []
+    try:
+        cands.append(os.path.dirname(os.path.abspath(__file__)))
+    except NameError:
+        pass
+    if os.environ.get("CRACKS_PV_DIR"):
+        cands.append(os.environ["CRACKS_PV_DIR"])
+    args = list(sys.argv)
+    try:
+        with open("/proc/self/cmdline", "rb") as f:
+            args += [a.decode("utf-8", "replace") for a in f.read().split(b"\0")]
+    except OSError:
+        pass
+    for k, a in enumerate(args):
+        if a.startswith("--script="):
+            cands.append(os.path.dirname(os.path.abspath(a.split("=", 1)[1])))
+        elif a == "--script" and k + 1 < len(args):
+            cands.append(os.path.dirname(os.path.abspath(args[k + 1])))
+    for d in cands:
+        if os.path.isfile(os.path.join(d, "crack_common.py")):
+            return d
+    raise RuntimeError("cracks_view.py: cannot find crack_common.py; set "
+                       "CRACKS_PV_DIR=/path/to/repo/post/paraview")
+
+
+sys.path.insert(0, _here())
+import crack_common as cc  # noqa: E402
+
+CRACK_ARRAYS = ["mode", "normal", "radius", "step"]
+
+
+def _run_dir():
+    d = os.environ.get("CRACKS_RUN_DIR")
+    if not d:
+        args = [a for a in sys.argv[1:] if not a.startswith("-")]
+        if args and os.path.exists(args[0]):
+            d = args[0]
+    if not d:
+        raise RuntimeError("cracks_view.py: set CRACKS_RUN_DIR=/path/to/run_dir")
+    return os.path.abspath(d)
+
+
+def _write_particle_series(path, particle_files, step_to_time):
+    """ParaView file-series meta file (JSON, ``*.vtk.series``) listing the
+    particle files with times on the crack series' time axis.  (A .pvd
+    cannot be used: the PVD reader only reads XML VTK files.)"""
+    import json
+    files = [{"name": os.path.abspath(f), "time": step_to_time(s)}
+             for s, f in particle_files]
+    with open(path, "w") as f:
+        json.dump({"file-series-version": "1.0", "files": files}, f, indent=1)
+
+
+def _in_gui():
+    try:
+        with open("/proc/self/cmdline", "rb") as f:
+            argv0 = f.read().split(b"\0")[0].decode("utf-8", "replace")
+        return os.path.basename(argv0).startswith("paraview")
+    except OSError:
+        return False
+
+
+def _go_to_time(t):
+    """Show time ``t``.  In the GUI (5.11, --script) setting the animation
+    scene's time from a script hangs, so only the time keeper is set there
+    (the GUI's VCR controls follow the data time steps by themselves)."""
+    if _in_gui():
+        pvs.GetTimeKeeper().Time = t
+    else:
+        scene = pvs.GetAnimationScene()
+        scene.UpdateAnimationUsingDataTimeSteps()
+        scene.AnimationTime = t
+
+
+def open_run(run_dir, view=None, state_file=None):
+    """Build the pipeline; returns dict of the main proxies."""
+    series = cc.find_crack_series(run_dir)
+    if not series:
+        raise RuntimeError("no cracks.pvd / cracks_*.vtp in %s" % run_dir)
+    if view is None:
+        view = pvs.GetActiveViewOrCreate("RenderView")
+    pvs.SetActiveView(view)
+    view.Background = [1.0, 1.0, 1.0]
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    cc.setup_lighting(view)
+    last_time = max(t for _, t, _ in series)
+    proxies = {"view": view}
+
+    # -- cracks (time series) -------------------------------------------------
+    pvd = run_dir if run_dir.endswith(".pvd") else os.path.join(run_dir, "cracks.pvd")
+    if os.path.isfile(pvd):
+        cracks = pvs.PVDReader(registrationName="cracks.pvd", FileName=pvd)
+    else:
+        cracks = pvs.XMLPolyDataReader(registrationName="cracks",
+                                       FileName=[p for _, _, p in series])
+    if hasattr(cracks, "PointArrays"):
+        cracks.PointArrays = CRACK_ARRAYS
+    cracks.UpdatePipeline(last_time)     # last step: arrays are known
+    _go_to_time(last_time)
+    glyph = cc.make_crack_glyph(cracks, arrays=CRACK_ARRAYS)
+    gdisp = pvs.Show(glyph, view)
+    lut = cc.mode_lookup_table()
+    cc.style_crack_display(gdisp, lut)
+    bar = pvs.GetScalarBar(lut, view)
+    cc.style_legend(bar)
+    pvs.Hide(cracks, view)
+    proxies.update(cracks=cracks, crack_glyph=glyph)
+
+    # -- per-step counts ------------------------------------------------------
+    ann = pvs.PythonAnnotation(registrationName="crack counts", Input=cracks)
+    ann.ArrayAssociation = "Point Data"
+    # NB: ParaView splits annotation expressions at ' and ' -- avoid it.
+    ann.Expression = (
+        "('t = %g' % t_value if 't_value' in dir() else '') + '\\n' + "
+        "('tensile: %d, shear: %d' % ((mode == 1).sum(), (mode == 2).sum()) "
+        "if 'mode' in dir() else 'tensile: 0, shear: 0')")
+    adisp = pvs.Show(ann, view)
+    adisp.Color = [0.0, 0.0, 0.0]
+    adisp.FontSize = 18
+    adisp.WindowLocation = "Upper Left Corner"
+    proxies["annotation"] = ann
+
+    # -- particles (optional) ---------------------------------------------------
+    pfiles = cc.find_particle_files(run_dir)
+    if pfiles:
+        ext = os.path.splitext(pfiles[0][1])[1]           # .vtk (or .vtp/.vtu)
+        pfiles = [f for f in pfiles if f[1].endswith(ext)]
+        if state_file:   # keep the series file next to the state file
+            pser = os.path.splitext(os.path.abspath(state_file))[0] + \
+                "_particles" + ext + ".series"
+        else:
+            pser = os.path.join(tempfile.mkdtemp(prefix="cracks_view_"),
+                                "particles" + ext + ".series")
+        _write_particle_series(pser, pfiles, cc.step_to_time_mapper(series))
+        particles = pvs.OpenDataFile(pser)
+        pvs.RenameSource("particles", particles)
+        particles.UpdatePipeline(last_time)
+        pglyph = cc.make_particle_glyph(particles)
+        pglyph.UpdatePipeline(last_time)
+        pdisp = pvs.Show(pglyph, view)
+        r = cc.particle_radius(particles)
+        cc.style_particle_display(
+            pdisp, cc.auto_particle_opacity(pglyph.GetDataInformation().GetBounds(),
+                                            r, "iso"))
+        pvs.Hide(particles, view)
+        proxies.update(particles=particles, particle_glyph=pglyph)
+        bounds = pglyph.GetDataInformation().GetBounds()
+    else:
+        glyph.UpdatePipeline(last_time)
+        bounds = glyph.GetDataInformation().GetBounds()
+
+    # -- time + camera ---------------------------------------------------------
+    _go_to_time(last_time)
+    if bounds[0] <= bounds[1]:
+        cc.set_camera(view, bounds, "iso", 1.15)
+    pvs.SetActiveSource(glyph)
+    pvs.Render(view)
+    return proxies
+
+
+def main():
+    run_dir = _run_dir()
+    state = os.environ.get("CRACKS_SAVE_STATE")
+    shot = os.environ.get("CRACKS_SCREENSHOT")
+    proxies = open_run(run_dir, state_file=state)
+    if state:
+        pvs.SaveState(os.path.abspath(state))
+        print("cracks_view: state saved to %s" % state)
+    if shot:
+        proxies["view"].ViewSize = [1200, 900]
+        pvs.SaveScreenshot(os.path.abspath(shot), proxies["view"],
+                           ImageResolution=[1200, 900],
+                           OverrideColorPalette="WhiteBackground")
+        print("cracks_view: screenshot saved to %s" % shot)
+
+
+main()

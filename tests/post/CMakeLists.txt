@@ -1,0 +1,10 @@
+# The post/ tools' tests run under Debian's Python (numpy, matplotlib) and
+# ParaView's pvbatch; one CTest entry per test file.
+file(GLOB POST_TESTS RELATIVE ${CMAKE_CURRENT_LIST_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.py)
+foreach(t IN LISTS POST_TESTS)
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME post.${name}
+           COMMAND /usr/bin/python3 -m unittest -v tests/post/${t}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(post.${name} PROPERTIES TIMEOUT 600)
+endforeach()

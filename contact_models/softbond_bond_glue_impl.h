@@ -111,6 +111,11 @@ inline void BondGlue::connect_properties(PropertyRegistry &r) {
 inline void BondGlue::connect(PropertyRegistry &registry) {
   if (is_wall_) return;
   check_newton_and_atom_style(lmp_);
+  if (!(dt_safety_ > 0.0 && dt_safety_ <= 2.0)) {
+    std::ostringstream s;
+    s << "cohesion softbond: dtSafety = " << dt_safety_ << " is out of range; accepted range (0, 2]";
+    lmp_->error->all(FLERR, s.str().c_str());
+  }
   connect_properties(registry);
   choose_kernel();
   register_contact_distance();

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "comm.h"
+#include "modify.h"
 #include "error.h"
 #include "update.h"
 
@@ -118,6 +119,10 @@ FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
+  for (int f = 0; f < modify->nfix; ++f)
+    if (modify->fix[f] != this && strcmp(modify->fix[f]->style, "softbond/cracks") == 0)
+      error->all(FLERR, "fix softbond/cracks: only one such fix may be defined (found another: "
+                        "'unfix' it first)");
   parse(narg, arg);
   if (comm->me == 0 && !csv_path_.empty()) {
     std::ifstream probe(csv_path_);
@@ -159,13 +164,14 @@ void FixSoftbondCracks::parse(int narg, char **arg) {
     }
   };
   auto every = [&](const char *key, const char *text) {
-    const int n = atoi(text);
-    if (n < 1) {
+    char *end = nullptr;
+    const long n = std::strtol(text, &end, 10);
+    if (end == text || *end != '\0' || n < 1) {
       std::ostringstream s;
       s << kStyle << ": " << key << " interval = '" << text << "' is out of range; accepted >= 1";
       error->all(FLERR, s.str().c_str());
     }
-    return n;
+    return static_cast<int>(n);
   };
   for (int a = 3; a < narg;) {
     const std::string key = arg[a];
@@ -175,7 +181,13 @@ void FixSoftbondCracks::parse(int narg, char **arg) {
       a += 2;
     } else if (key == "append") {
       need(a, 1, "append");
-      append_ = std::string(arg[a + 1]) == "yes";
+      const std::string v = arg[a + 1];
+      if (v != "yes" && v != "no") {
+        std::ostringstream s;
+        s << kStyle << ": append = '" << v << "' is not accepted; accepted values: yes no";
+        error->all(FLERR, s.str().c_str());
+      }
+      append_ = v == "yes";
       a += 2;
     } else if (key == "vtk" || key == "bonds") {
       need(a, 2, key.c_str());
@@ -215,6 +227,8 @@ void FixSoftbondCracks::setup(int) {
 bool FixSoftbondCracks::output_step(int every) const {
   return every > 0 && update->ntimestep % every == 0;
 }
+
+void FixSoftbondCracks::setup_pre_force(int vflag) { pre_force(vflag); }
 
 void FixSoftbondCracks::pre_force(int) {
   SoftbondRuntime::instance().collect_bonds = bond_series_ && output_step(bond_every_);

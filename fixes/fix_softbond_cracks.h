@@ -10,7 +10,8 @@
 //   vtk P N     every N steps write P_<step>.vtp (all cracks so far, as
 //               points with arrays mode, normal, radius, step, ...) and P.pvd
 //   bonds P N   every N steps write P_<step>.vtp with the intact bonds as
-//               lines (arrays state, damage, softened) and P.pvd
+//               lines (cell arrays softened, damage) and P.pvd
+// One softbond/cracks fix per simulation.
 // Global vector (thermo: f_ID[k]): 1 intact bonds, 2 bonds in softening,
 // 3 tensile cracks, 4 shear cracks, 5 all cracks, 6 bonds installed.
 #ifndef SOFTBOND_FIX_SOFTBOND_CRACKS_H
@@ -33,6 +34,7 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   ~FixSoftbondCracks() override;
   int setmask() override;
   void init() override;
+  void setup_pre_force(int vflag) override;
   void setup(int vflag) override;
   void pre_force(int vflag) override;
   void end_of_step() override;

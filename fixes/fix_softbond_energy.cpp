@@ -2,7 +2,10 @@
 
 #include <mpi.h>
 
+#include <cstring>
+
 #include "error.h"
+#include "modify.h"
 #include "softbond_runtime.h"
 
 namespace softbond {
@@ -10,6 +13,9 @@ namespace softbond {
 FixSoftbondEnergy::FixSoftbondEnergy(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg) {
   if (narg != 3) error->all(FLERR, "fix softbond/energy: takes no keywords (syntax: fix ID group softbond/energy)");
+  for (int f = 0; f < modify->nfix; ++f)
+    if (modify->fix[f] != this && strcmp(modify->fix[f]->style, "softbond/energy") == 0)
+      error->all(FLERR, "fix softbond/energy: only one such fix may be defined (found another)");
   vector_flag = 1;
   size_vector = 2;
   global_freq = 1;

@@ -72,6 +72,15 @@ void FixSoftbondInstall::setup_pre_force(int) {
   done_ = true;
 }
 
+// After the setup force evaluation the softbond model has taken the request;
+// if it is still pending, no cohesion softbond pair style exists.
+void FixSoftbondInstall::setup(int) {
+  if (SoftbondRuntime::instance().install.pending)
+    error->all(FLERR, "fix softbond/install: no pair style with 'cohesion softbond' evaluated "
+                      "any pair; define 'pair_style gran model pfc/linear ... cohesion softbond' "
+                      "before the run that installs bonds");
+}
+
 double FixSoftbondInstall::compute_scalar() {
   return static_cast<double>(SoftbondRuntime::instance().installed_last);
 }

@@ -21,6 +21,7 @@ class FixSoftbondInstall : public LAMMPS_NS::Fix {
   FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
   int setmask() override;
   void setup_pre_force(int vflag) override;
+  void setup(int vflag) override;
   double compute_scalar() override;
 
  private:

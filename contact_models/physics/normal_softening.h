@@ -69,7 +69,8 @@ inline double normal_bond_force_N(double delta_n_m, double f_max_N, double kn_N_
     return normal_unloading_force_N(delta_n_m, f_max_N, kn_N_per_m, chi, rule, s);
   }
   s.delta_max_m = delta_n_m;
-  s.softened = delta_n_m > softening_peak_stretch_m(f_max_N, kn_N_per_m);
+  // A brittle bond (chi = 0) breaks at the peak without entering softening.
+  s.softened = chi > 0.0 && delta_n_m > softening_peak_stretch_m(f_max_N, kn_N_per_m);
   const bool plastic = s.softened && rule == Unloading::Elastic;
   s.plastic_m = plastic ? plastic_opening_m(delta_n_m, f_max_N, kn_N_per_m, chi) : 0.0;
   return normal_envelope_N(delta_n_m, f_max_N, kn_N_per_m, chi);

@@ -6,6 +6,7 @@ target_link_libraries(softbond_liggghts_tests PRIVATE GTest::gtest_main ${VTK_LI
 target_compile_definitions(softbond_liggghts_tests PRIVATE
     SOFTBOND_EXECUTABLE="$<TARGET_FILE:liggghts-softbond>"
     SOFTBOND_SCENE_DIR="${CMAKE_CURRENT_LIST_DIR}/scenes"
-    SOFTBOND_TEST_WORK_DIR="${PROJECT_BINARY_DIR}/test-runs")
+    SOFTBOND_TEST_WORK_DIR="${PROJECT_BINARY_DIR}/test-runs"
+    SOFTBOND_REPO_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(softbond_liggghts_tests liggghts-softbond)
 gtest_discover_tests(softbond_liggghts_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

@@ -182,3 +182,72 @@ TEST(TwoParticleBond, BreakStepIsTheSameOnTwoRanksWithThePairCrossingTheBoundary
   EXPECT_EQ(first_zero_step(rows1), first_zero_step(rows2));
   EXPECT_NE(two.screen.find("2 by 1 by 1"), std::string::npos) << two.screen.substr(0, 2000);
 }
+
+TEST(TwoParticleBond, PairThatTouchesOnlyAfterInstallationGetsNoBond) {
+  // 1 um apart at installation (tolerance 1e-6 (R1+R2)/2 = 1 nm), then pushed
+  // 1 um into overlap and pulled back: only the point contact acts.
+  const SceneRun run = two_particle({{"motion", "approach"}, {"gap0", "1e-6"},
+                                     {"rate", "0.01"}, {"steps", "4000"}, {"every", "1"}});
+  EXPECT_NE(run.screen.find("installed 0 bonds"), std::string::npos);
+  const auto rows = read_table(run.file("motion.txt"));
+  ASSERT_GT(rows.size(), 3000u);
+  const double kn = kPi * R * R * 20e9 / (2 * R);  // point contact, E_c = 20 GPa
+  int touching = 0;
+  for (const auto &r : rows) {
+    const double overlap = 2 * R - r[kDist];
+    // kn equals k_l here, so a bond would double the compressive force.
+    // 1e-9 of the largest force: printed digits and position round-off.
+    EXPECT_NEAR(r[kFx], overlap > 0 ? kn * overlap : 0.0, 1e-9 * kn * 1e-6) << r[kStep];
+    touching += overlap > 0;
+  }
+  EXPECT_GT(touching, 1000);
+}
+
+TEST(TwoParticleBond, MomentsOffCarriesNoBendingMomentAndNeverBreaksInBending) {
+  const SceneRun run = two_particle({{"motion", "bend"}, {"rate", "10"}, {"steps", "13000"},
+                                     {"moments", "off"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  for (const auto &r : rows) EXPECT_EQ(r[kTz], 0.0) << r[kStep];
+  EXPECT_EQ(first_zero_step(rows), rows.front()[kStep]) << "nothing ever acts";
+  EXPECT_EQ(softbond_test::read_csv(run.file("cracks.csv")).rows.size(), 0u);
+}
+
+TEST(TwoParticleBond, ShearFailureOffLetsShearGrowPastTheShearStrength) {
+  const SceneRun run = two_particle({{"motion", "shear"}, {"tau", "5e6"}, {"steps", "3000"},
+                                     {"shear", "off"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  const double ksA = kl / kappab, u = rows.back()[kStep] * 0.01 * dt;
+  EXPECT_GT(u, 1.4 * 5e6 * A / ksA) << "well past the shear strength";
+  // (u/d)^2 ~ 1e-6 geometric effects, as in the shear test
+  EXPECT_NEAR(std::hypot(rows.back()[kFx], rows.back()[kFy]), ksA * u, 1e-4 * ksA * u);
+  EXPECT_EQ(softbond_test::read_csv(run.file("cracks.csv")).rows.size(), 0u);
+}
+
+TEST(TwoParticleBond, SofteningOffMakesTheBondBrittleWhateverChi) {
+  const SceneRun run = two_particle(
+      {{"motion", "pull"}, {"soft", "off"}, {"steps", "3000"}, {"every", "1"}});
+  const auto rows = read_table(run.file("motion.txt"));
+  EXPECT_NEAR(first_zero_step(rows), delta1 / (0.01 * dt), 1.0) << "breaks at F_max";
+  const auto cracks = softbond_test::read_csv(run.file("cracks.csv"));
+  ASSERT_EQ(cracks.rows.size(), 1u);
+  EXPECT_EQ(cracks.rows[0][cracks.col("mode")], 1.0);
+  EXPECT_EQ(cracks.rows[0][cracks.col("softened")], 0.0);
+}
+
+TEST(TwoParticleBond, PullAndShearBreaksAreRecordedAsTensileAndShearCracks) {
+  const SceneRun pull = two_particle({{"motion", "pull"}, {"steps", "12000"}});
+  const SceneRun shear = two_particle({{"motion", "shear"}, {"tau", "5e6"}, {"steps", "3000"}});
+  const auto a = softbond_test::read_csv(pull.file("cracks.csv"));
+  const auto b = softbond_test::read_csv(shear.file("cracks.csv"));
+  ASSERT_EQ(a.rows.size(), 1u);
+  ASSERT_EQ(b.rows.size(), 1u);
+  EXPECT_EQ(a.rows[0][a.col("mode")], 1.0);
+  EXPECT_EQ(a.rows[0][a.col("softened")], 1.0);
+  EXPECT_EQ(b.rows[0][b.col("mode")], 2.0);
+  EXPECT_EQ(a.rows[0][a.col("id1")], 1.0);
+  EXPECT_EQ(a.rows[0][a.col("id2")], 2.0);
+  // Work of separation on the envelope: 1/2 F_max delta_c (spec §8), split into
+  // dissipated + released; the break step overshoots delta_c by < 1e-9 m.
+  const double w = a.rows[0][a.col("dissipated_J")] + a.rows[0][a.col("released_J")];
+  EXPECT_NEAR(w, 0.5 * Fmax * deltac, 1e-6 * 0.5 * Fmax * deltac);
+}

@@ -4,7 +4,7 @@ file(GLOB POST_TESTS RELATIVE ${CMAKE_CURRENT_LIST_DIR} CONFIGURE_DEPENDS ${CMAK
 foreach(t IN LISTS POST_TESTS)
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME post.${name}
-           COMMAND /usr/bin/python3 -m unittest -v tests/post/${t}
+           COMMAND /usr/bin/python3 -m unittest discover -v -s tests/post -p ${t}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(post.${name} PROPERTIES TIMEOUT 600)
 endforeach()

@@ -8,7 +8,9 @@
 //
 // Documentation: doc/cohesion_softbond.md (properties, history, outputs).
 #ifdef COHESION_MODEL
-COHESION_MODEL(COHESION_SOFTBOND, softbond, 40)
+// clang-format off
+COHESION_MODEL(COHESION_SOFTBOND,softbond,40)
+// clang-format on
 #else
 #ifndef SOFTBOND_COHESION_MODEL_SOFTBOND_H
 #define SOFTBOND_COHESION_MODEL_SOFTBOND_H

@@ -11,7 +11,9 @@
 // sidata contract: reads deltan, radi, radj, is_wall, itype, jtype;
 // writes Fn = kn*deltan [N] (compression positive), kn, kt [N/m], gamman = gammat = 0.
 #ifdef NORMAL_MODEL
-NORMAL_MODEL(NORMAL_PFC_LINEAR, pfc/linear, 40)
+// clang-format off
+NORMAL_MODEL(NORMAL_PFC_LINEAR,pfc/linear,40)
+// clang-format on
 #else
 #ifndef SOFTBOND_NORMAL_MODEL_PFC_LINEAR_H
 #define SOFTBOND_NORMAL_MODEL_PFC_LINEAR_H
@@ -45,8 +47,10 @@ class NormalModel<NORMAL_PFC_LINEAR> : public NormalModelBase {
   void connectToProperties(PropertyRegistry &registry) {
     using softbond::glue::connect_pair_property;
     using softbond::glue::positive;
-    connect_pair_property<softbond::glue::kModulusName>(registry, modulus_Pa_, kStyle, "Pa", positive());
-    connect_pair_property<softbond::glue::kRatioName>(registry, stiffness_ratio_, kStyle, "-", positive());
+    connect_pair_property<softbond::glue::kModulusName>(registry, modulus_Pa_, kStyle, "Pa",
+                                                        positive());
+    connect_pair_property<softbond::glue::kRatioName>(registry, stiffness_ratio_, kStyle, "-",
+                                                      positive());
   }
 
   double stressStrainExponent() { return 1.0; }

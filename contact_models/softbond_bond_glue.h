@@ -72,11 +72,11 @@ struct PairParams {
 
 // Kinematics of a pair in the canonical frame (particle 1 = lower atom ID).
 struct PairFrame {
-  int p1, p2;       // local/ghost indices of particles 1 and 2
-  bool i_is_1;      // the framework's i is particle 1
+  int p1, p2;   // local/ghost indices of particles 1 and 2
+  bool i_is_1;  // the framework's i is particle 1
   double r1_m, r2_m;
-  double arm1_m;    // |x_c - x1| = R1 + g/2 [m]
-  double arm2_m;    // |x_c - x2| = R2 + g/2 [m]
+  double arm1_m;  // |x_c - x1| = R1 + g/2 [m]
+  double arm2_m;  // |x_c - x2| = R2 + g/2 [m]
   BondKinematics k;
 };
 
@@ -162,7 +162,7 @@ class BondGlue {
   BondProperties p_;
   BondKernel kernel_ = nullptr;
   std::vector<PairParams> pair_params_;  // (ntypes+1)^2, row-major by type
-  int ntypes1_ = 0;                     // ntypes + 1
+  int ntypes1_ = 0;                      // ntypes + 1
   SoftbondRuntime *rt_ = &SoftbondRuntime::instance();
   Unloading rule_ = Unloading::Secant;
   bool estimate_dt_ = false;

@@ -15,14 +15,15 @@ using LIGGGHTS::ContactModels::SurfacesCloseData;
 // canonical (lower atom ID first) frame, so no slot flips sign for the
 // partner: newton flag "0" throughout.
 inline const char *const kHistoryNames[18] = {
-    "softbond_state",       "softbond_softened",    "softbond_ref_distance",
-    "softbond_delta_max",   "softbond_plastic",     "softbond_shear_force_x",
+    "softbond_state",         "softbond_softened",      "softbond_ref_distance",
+    "softbond_delta_max",     "softbond_plastic",       "softbond_shear_force_x",
     "softbond_shear_force_y", "softbond_shear_force_z", "softbond_bend_moment_x",
     "softbond_bend_moment_y", "softbond_bend_moment_z", "softbond_twist_moment",
-    "softbond_normal_old_x", "softbond_normal_old_y", "softbond_normal_old_z",
-    "softbond_sigma_c",     "softbond_tau_c",       "softbond_dissipated"};
+    "softbond_normal_old_x",  "softbond_normal_old_y",  "softbond_normal_old_z",
+    "softbond_sigma_c",       "softbond_tau_c",         "softbond_dissipated"};
 
-inline BondGlue::BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *hsetup, bool is_wall)
+inline BondGlue::BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *hsetup,
+                          bool is_wall)
     : lmp_(lmp), is_wall_(is_wall) {
   history_offset_ = hsetup->add_history_value(kHistoryNames[0], "0");
   for (int s = 1; s < 18; ++s) hsetup->add_history_value(kHistoryNames[s], "0");
@@ -36,8 +37,9 @@ inline BondGlue::BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup
 // models connect.
 inline void check_newton_and_atom_style(LAMMPS_NS::LAMMPS *lmp) {
   if (lmp->force->newton_pair)
-    lmp->error->all(FLERR, "cohesion softbond: newton pair = on is not supported; accepted: off "
-                           "(use 'newton off'; granular pair styles with contact history need it)");
+    lmp->error->all(FLERR,
+                    "cohesion softbond: newton pair = on is not supported; accepted: off "
+                    "(use 'newton off'; granular pair styles with contact history need it)");
   LAMMPS_NS::Atom *atom = lmp->atom;
   if (atom->radius_flag && atom->omega_flag && atom->rmass_flag) return;
   std::ostringstream s;
@@ -113,7 +115,8 @@ inline void BondGlue::connect(PropertyRegistry &registry) {
   check_newton_and_atom_style(lmp_);
   if (!(dt_safety_ > 0.0 && dt_safety_ <= 2.0)) {
     std::ostringstream s;
-    s << "cohesion softbond: dtSafety = " << dt_safety_ << " is out of range; accepted range (0, 2]";
+    s << "cohesion softbond: dtSafety = " << dt_safety_
+      << " is out of range; accepted range (0, 2]";
     lmp_->error->all(FLERR, s.str().c_str());
   }
   connect_properties(registry);
@@ -134,10 +137,14 @@ inline void BondGlue::choose_kernel() {
   pair_params_.assign(ntypes1_ * ntypes1_, PairParams{});
   for (int a = 1; a <= n; ++a)
     for (int b = 1; b <= n; ++b)
-      pair_params_[a * ntypes1_ + b] = {p_.modulus_Pa[a][b], 1.0 / p_.stiffness_ratio[a][b],
-                                        p_.radius_multiplier[a][b], p_.beta[a][b], p_.chi[a][b],
+      pair_params_[a * ntypes1_ + b] = {p_.modulus_Pa[a][b],
+                                        1.0 / p_.stiffness_ratio[a][b],
+                                        p_.radius_multiplier[a][b],
+                                        p_.beta[a][b],
+                                        p_.chi[a][b],
                                         std::tan(p_.friction_angle_deg[a][b] * kDegToRad)};
-  kernel_ = select_kernel(moments_, shear_failure_, softening_ && any_chi, shear_failure_ && any_phi);
+  kernel_ =
+      select_kernel(moments_, shear_failure_, softening_ && any_chi, shear_failure_ && any_phi);
   rule_ = elastic_unloading_ ? Unloading::Elastic : Unloading::Secant;
 }
 
@@ -252,8 +259,8 @@ inline bool BondGlue::try_install(BondHistory &h, const PairFrame &f) {
   if (gap > req.gap_factor * 0.5 * (f.r1_m + f.r2_m)) return false;  // spec §7.2 step 5
   const int t1 = atom->type[f.p1], t2 = atom->type[f.p2];
   const int id1 = atom->tag[f.p1], id2 = atom->tag[f.p2];
-  const double sigma = bond_gaussian_draw(req.seed, id1, id2, 0, p_.sigma_mean_Pa[t1][t2],
-                                          p_.sigma_sd_Pa[t1][t2]);
+  const double sigma =
+      bond_gaussian_draw(req.seed, id1, id2, 0, p_.sigma_mean_Pa[t1][t2], p_.sigma_sd_Pa[t1][t2]);
   const double tau =
       bond_gaussian_draw(req.seed, id1, id2, 1, p_.tau_mean_Pa[t1][t2], p_.tau_sd_Pa[t1][t2]);
   bond_install(h, f.k.distance_m, f.k.normal, sigma, tau);
@@ -281,8 +288,8 @@ inline void BondGlue::record_break(const PairFrame &f, const BondForces &b,
   LAMMPS_NS::Atom *atom = lmp_->atom;
   BreakEvent e;
   e.step = lmp_->update->ntimestep;
-  e.time_s = lmp_->update->atime + (lmp_->update->ntimestep - lmp_->update->atimestep) *
-                                       lmp_->update->dt;
+  e.time_s =
+      lmp_->update->atime + (lmp_->update->ntimestep - lmp_->update->atimestep) * lmp_->update->dt;
   e.id1 = atom->tag[f.p1];
   e.id2 = atom->tag[f.p2];
   e.mode = b.broke == BondBreak::Tensile ? 1 : 2;
@@ -362,7 +369,8 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
 // Normal spring of a touching point contact: kn overlap^2 / 2 [J].
 inline void BondGlue::add_point_energy(const SurfacesCloseData &d, double kn_point) const {
   const double overlap = d.radsum - std::sqrt(d.rsq);
-  if (overlap > 0.0) SoftbondRuntime::instance().point_elastic_J += 0.5 * kn_point * overlap * overlap;
+  if (overlap > 0.0)
+    SoftbondRuntime::instance().point_elastic_J += 0.5 * kn_point * overlap * overlap;
 }
 
 inline void BondGlue::collect_bond(const PairFrame &f, const BondHistory &h) const {

@@ -43,10 +43,10 @@ inline bool in_range(double x, const Range &r) {
 }
 
 inline void require_property_exists(LAMMPS_NS::LAMMPS *lmp, const char *name, const char *style,
-                                     const char *unit, const Range &range) {
+                                    const char *unit, const Range &range) {
   const int n = lmp->atom->ntypes;
-  LAMMPS_NS::Fix *fix =
-      lmp->modify->find_fix_property(name, "property/global", "peratomtypepair", n, n, style, false);
+  LAMMPS_NS::Fix *fix = lmp->modify->find_fix_property(name, "property/global", "peratomtypepair",
+                                                       n, n, style, false);
   if (fix) return;
   std::ostringstream s;
   s << style << ": required property '" << name << "' [" << unit

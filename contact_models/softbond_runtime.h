@@ -29,11 +29,11 @@ struct BreakEvent {
 
 // One intact bond for the bond-network output.
 struct BondSegment {
-  int id1, id2;          // atom IDs, id1 < id2
-  double x1_m[3];        // centre of particle id1 [m]
-  double x2_m[3];        // centre of particle id2 [m]
-  double softened;       // 1 once the softening branch was entered
-  double damage;         // 1 - F_env(delta_max)/F_max, 0 while elastic [-]
+  int id1, id2;     // atom IDs, id1 < id2
+  double x1_m[3];   // centre of particle id1 [m]
+  double x2_m[3];   // centre of particle id2 [m]
+  double softened;  // 1 once the softening branch was entered
+  double damage;    // 1 - F_env(delta_max)/F_max, 0 while elastic [-]
 };
 
 struct BondInstallRequest {

@@ -57,13 +57,31 @@ constexpr const char *kStyle = "fix softbond/cracks";
 constexpr int kPacked = 25;  // doubles per packed BreakEvent
 
 void pack(const BreakEvent &e, double *b) {
-  const double v[kPacked] = {double(e.step), e.time_s, double(e.id1), double(e.id2),
-                             double(e.mode), e.position_m[0], e.position_m[1], e.position_m[2],
-                             e.normal[0], e.normal[1], e.normal[2], e.radius_m,
-                             e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
-                             e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad,
-                             double(e.info.softened), e.info.released_J, e.info.dissipated_J,
-                             e.sigma_c_Pa, e.tau_c_Pa, 0, 0};
+  const double v[kPacked] = {double(e.step),
+                             e.time_s,
+                             double(e.id1),
+                             double(e.id2),
+                             double(e.mode),
+                             e.position_m[0],
+                             e.position_m[1],
+                             e.position_m[2],
+                             e.normal[0],
+                             e.normal[1],
+                             e.normal[2],
+                             e.radius_m,
+                             e.info.normal_force_N,
+                             e.info.shear_force_N,
+                             e.info.bend_moment_Nm,
+                             e.info.twist_moment_Nm,
+                             e.info.delta_n_m,
+                             e.info.theta_rad,
+                             double(e.info.softened),
+                             e.info.released_J,
+                             e.info.dissipated_J,
+                             e.sigma_c_Pa,
+                             e.tau_c_Pa,
+                             0,
+                             0};
   std::memcpy(b, v, sizeof(v));
 }
 
@@ -99,8 +117,8 @@ std::vector<double> gather_to_root(MPI_Comm world, const std::vector<double> &lo
     total += counts[r];
   }
   std::vector<double> all(me == 0 ? total : 0);
-  MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-              MPI_DOUBLE, 0, world);
+  MPI_Gatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, world);
   return all;
 }
 
@@ -121,8 +139,9 @@ FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
   restart_global = 1;
   for (int f = 0; f < modify->nfix; ++f)
     if (modify->fix[f] != this && strcmp(modify->fix[f]->style, "softbond/cracks") == 0)
-      error->all(FLERR, "fix softbond/cracks: only one such fix may be defined (found another: "
-                        "'unfix' it first)");
+      error->all(FLERR,
+                 "fix softbond/cracks: only one such fix may be defined (found another: "
+                 "'unfix' it first)");
   parse(narg, arg);
   if (comm->me == 0 && !csv_path_.empty()) {
     std::ifstream probe(csv_path_);
@@ -265,9 +284,9 @@ void FixSoftbondCracks::collect() {
 void FixSoftbondCracks::write_csv(const std::vector<BreakEvent> &events) {
   if (!csv_) return;
   for (const auto &e : events) {
-    fprintf(csv_, "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,", (long long)e.step,
-            e.time_s, e.id1, e.id2, e.mode, e.position_m[0], e.position_m[1], e.position_m[2],
-            e.normal[0], e.normal[1], e.normal[2], e.radius_m);
+    fprintf(csv_, "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,",
+            (long long)e.step, e.time_s, e.id1, e.id2, e.mode, e.position_m[0], e.position_m[1],
+            e.position_m[2], e.normal[0], e.normal[1], e.normal[2], e.radius_m);
     fprintf(csv_, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g\n",
             e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
             e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad, e.info.softened ? 1 : 0,
@@ -319,8 +338,8 @@ void FixSoftbondCracks::write_bond_vtk() {
   std::vector<double> local(rt.bonds.size() * n);
   for (size_t b = 0; b < rt.bonds.size(); ++b) {
     const BondSegment &s = rt.bonds[b];
-    const double v[n] = {s.x1_m[0], s.x1_m[1], s.x1_m[2], s.x2_m[0], s.x2_m[1],
-                         s.x2_m[2], s.softened, s.damage, double(s.id1), double(s.id2)};
+    const double v[n] = {s.x1_m[0], s.x1_m[1],  s.x1_m[2], s.x2_m[0],     s.x2_m[1],
+                         s.x2_m[2], s.softened, s.damage,  double(s.id1), double(s.id2)};
     std::memcpy(&local[b * n], v, sizeof(v));
   }
   rt.bonds.clear();
@@ -334,7 +353,8 @@ void FixSoftbondCracks::write_bond_vtk() {
   softened->SetName("softened");
   damage->SetName("damage");
   for (size_t k = 0; k < all.size(); k += n) {
-    const vtkIdType ids[2] = {points->InsertNextPoint(&all[k]), points->InsertNextPoint(&all[k + 3])};
+    const vtkIdType ids[2] = {points->InsertNextPoint(&all[k]),
+                              points->InsertNextPoint(&all[k + 3])};
     lines->InsertNextCell(2, ids);
     softened->InsertNextValue(static_cast<int>(all[k + 6]));
     damage->InsertNextValue(all[k + 7]);
@@ -355,12 +375,18 @@ double FixSoftbondCracks::compute_vector(int k) {
   double local[2] = {double(rt.bonds_intact), double(rt.bonds_softening)}, global[2];
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
   switch (k) {
-    case 0: return global[0];
-    case 1: return global[1];
-    case 2: return n_tensile_;
-    case 3: return n_shear_;
-    case 4: return n_tensile_ + n_shear_;
-    default: return double(rt.installed_last);
+    case 0:
+      return global[0];
+    case 1:
+      return global[1];
+    case 2:
+      return n_tensile_;
+    case 3:
+      return n_shear_;
+    case 4:
+      return n_tensile_ + n_shear_;
+    default:
+      return double(rt.installed_last);
   }
 }
 

@@ -12,7 +12,9 @@ namespace softbond {
 
 FixSoftbondEnergy::FixSoftbondEnergy(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg) {
-  if (narg != 3) error->all(FLERR, "fix softbond/energy: takes no keywords (syntax: fix ID group softbond/energy)");
+  if (narg != 3)
+    error->all(FLERR,
+               "fix softbond/energy: takes no keywords (syntax: fix ID group softbond/energy)");
   for (int f = 0; f < modify->nfix; ++f)
     if (modify->fix[f] != this && strcmp(modify->fix[f]->style, "softbond/energy") == 0)
       error->all(FLERR, "fix softbond/energy: only one such fix may be defined (found another)");

@@ -50,7 +50,8 @@ FixSoftbondInstall::FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **
         out_of_range(error, "gap", v, "[0, 0.04] (gap / mean radius)");
       gap_factor_ = v;
     } else if (key == "seed") {
-      if (!(v >= 0.0) || v != static_cast<long long>(v)) out_of_range(error, "seed", v, ">= 0, integer");
+      if (!(v >= 0.0) || v != static_cast<long long>(v))
+        out_of_range(error, "seed", v, ">= 0, integer");
       seed_ = static_cast<long long>(v);
     } else {
       std::ostringstream s;
@@ -76,9 +77,10 @@ void FixSoftbondInstall::setup_pre_force(int) {
 // if it is still pending, no cohesion softbond pair style exists.
 void FixSoftbondInstall::setup(int) {
   if (SoftbondRuntime::instance().install.pending)
-    error->all(FLERR, "fix softbond/install: no pair style with 'cohesion softbond' evaluated "
-                      "any pair; define 'pair_style gran model pfc/linear ... cohesion softbond' "
-                      "before the run that installs bonds");
+    error->all(FLERR,
+               "fix softbond/install: no pair style with 'cohesion softbond' evaluated "
+               "any pair; define 'pair_style gran model pfc/linear ... cohesion softbond' "
+               "before the run that installs bonds");
 }
 
 double FixSoftbondInstall::compute_scalar() {

@@ -15,7 +15,7 @@ inline double spring_energy_J(double load, double stiffness) {
 // Normal spring [J]: 0.5 Fb_n (delta_n - delta_zero), delta_zero the stretch where the current
 // unloading line reaches zero force: 0 for Secant and in compression, delta_p for the Elastic
 // rule (plastic_m is 0 under the Secant rule).
-inline double normal_spring_energy_J(const BondHistory& h, double delta_n_m,
+inline double normal_spring_energy_J(const BondHistory &h, double delta_n_m,
                                      double normal_force_N) {
   const double zero_m = delta_n_m >= 0.0 ? h.plastic_m : 0.0;
   return 0.5 * normal_force_N * (delta_n_m - zero_m);
@@ -23,7 +23,7 @@ inline double normal_spring_energy_J(const BondHistory& h, double delta_n_m,
 
 // Normal + shear + bending + twist spring energy [J]:
 // 0.5 F (delta - delta_zero) + 0.5 |Fs|^2/(ksbar A) + 0.5 |Mb|^2/(knbar I) + 0.5 Mt^2/(ksbar J).
-inline double bond_elastic_energy_J(const BondConstants& c, const BondHistory& h, double delta_n_m,
+inline double bond_elastic_energy_J(const BondConstants &c, const BondHistory &h, double delta_n_m,
                                     double normal_force_N) {
   return normal_spring_energy_J(h, delta_n_m, normal_force_N) +
          spring_energy_J(norm3(h.shear_force_N), c.ks_N_per_m) +

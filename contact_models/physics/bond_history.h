@@ -30,7 +30,7 @@ struct BondHistory {
 static_assert(sizeof(BondHistory) == 18 * sizeof(double), "BondHistory must be 18 doubles");
 
 // Installs a bond at the current distance: forces and moments start at zero (spec section 3).
-inline void bond_install(BondHistory& h, double distance_m, const double normal[3],
+inline void bond_install(BondHistory &h, double distance_m, const double normal[3],
                          double sigma_c_Pa, double tau_c_Pa) {
   std::memset(&h, 0, sizeof(BondHistory));
   h.state = kStateBonded;
@@ -40,6 +40,6 @@ inline void bond_install(BondHistory& h, double distance_m, const double normal[
   h.tau_c_Pa = tau_c_Pa;
 }
 
-inline bool bond_is_active(const BondHistory& h) { return h.state == kStateBonded; }
+inline bool bond_is_active(const BondHistory &h) { return h.state == kStateBonded; }
 
 }  // namespace softbond

@@ -54,12 +54,12 @@ struct BondForces {
 };
 
 // F_max = sigma_c A [N] (Ma & Huang Sec. 2).
-inline double bond_max_force_N(const BondConstants& c, const BondHistory& h) {
+inline double bond_max_force_N(const BondConstants &c, const BondHistory &h) {
   return h.sigma_c_Pa * c.area_m2;
 }
 
 // Normal force from the softening law; updates delta_max, plastic, softened, dissipated_J.
-inline double bond_normal_update_N(const BondConstants& c, BondHistory& h, double delta_n_m,
+inline double bond_normal_update_N(const BondConstants &c, BondHistory &h, double delta_n_m,
                                    double chi, Unloading rule) {
   const double f_max_N = bond_max_force_N(c, h);
   NormalState s{h.delta_max_m, h.plastic_m, h.softened != 0.0};
@@ -74,7 +74,7 @@ inline double bond_normal_update_N(const BondConstants& c, BondHistory& h, doubl
 // Tilt + spin of the stored in-plane vectors to the current plane (spec section 4.4); the
 // rotation is built once for both vectors. n and h.normal_old are unit vectors.
 template <bool Moments>
-inline void bond_rotate_history(BondHistory& h, const double n[3], double spin_rad) {
+inline void bond_rotate_history(BondHistory &h, const double n[3], double spin_rad) {
   const PlaneRotation r = make_plane_rotation(h.normal_old, n, spin_rad);
   apply_plane_rotation(r, h.shear_force_N);
   if (Moments) apply_plane_rotation(r, h.bend_moment_Nm);
@@ -82,7 +82,7 @@ inline void bond_rotate_history(BondHistory& h, const double n[3], double spin_r
 
 // Twist and bending increments (spec section 4.2); without Moments both stay zero.
 template <bool Moments>
-inline void bond_moment_update(const BondConstants& c, BondHistory& h, const BondKinematics& k,
+inline void bond_moment_update(const BondConstants &c, BondHistory &h, const BondKinematics &k,
                                const double n[3]) {
   if (!Moments) {
     h.twist_moment_Nm = 0.0;
@@ -95,7 +95,7 @@ inline void bond_moment_update(const BondConstants& c, BondHistory& h, const Bon
 
 // Ma & Huang Eq. 1 then Eq. 2 (optionally with the PFC Coulomb strength); ties are Tensile.
 template <bool ShearFailure, bool Coulomb>
-inline BondBreak bond_failure_mode(const BondConstants& c, const BondHistory& h, double delta_n_m,
+inline BondBreak bond_failure_mode(const BondConstants &c, const BondHistory &h, double delta_n_m,
                                    double theta_rad, double normal_force_N, double delta_c_m) {
   const bool tensile = tensile_failure(delta_n_m, theta_rad, c.radius_m, c.beta, delta_c_m);
   if (!ShearFailure) return classify_failure(tensile, false);
@@ -107,7 +107,7 @@ inline BondBreak bond_failure_mode(const BondConstants& c, const BondHistory& h,
   return classify_failure(tensile, tau_Pa >= strength_Pa);
 }
 
-inline BondBreakInfo bond_break_info(const BondConstants& c, const BondHistory& h, double delta_n_m,
+inline BondBreakInfo bond_break_info(const BondConstants &c, const BondHistory &h, double delta_n_m,
                                      double theta_rad, double normal_force_N) {
   BondBreakInfo info{};
   info.normal_force_N = normal_force_N;
@@ -123,7 +123,7 @@ inline BondBreakInfo bond_break_info(const BondConstants& c, const BondHistory& 
 }
 
 // Marks the bond broken and zeroes its forces and moments (spec section 5.4).
-inline void bond_break(BondHistory& h, BondBreak mode) {
+inline void bond_break(BondHistory &h, BondBreak mode) {
   h.state = mode == BondBreak::Tensile ? kStateBrokenTensile : kStateBrokenShear;
   zero3(h.shear_force_N);
   zero3(h.bend_moment_Nm);
@@ -131,8 +131,8 @@ inline void bond_break(BondHistory& h, BondBreak mode) {
 }
 
 // Forces and moment on particle 2 from an intact bond.
-inline void bond_fill_forces(const BondHistory& h, const double n[3], double normal_force_N,
-                             BondForces& out) {
+inline void bond_fill_forces(const BondHistory &h, const double n[3], double normal_force_N,
+                             BondForces &out) {
   out.normal_force_N = normal_force_N;
   copy3(h.shear_force_N, out.shear_force_N);
   copy3(h.bend_moment_Nm, out.moment_Nm);
@@ -141,7 +141,7 @@ inline void bond_fill_forces(const BondHistory& h, const double n[3], double nor
   axpy3(-normal_force_N, n, out.force_on_2_N);
 }
 
-inline void bond_zero_forces(BondForces& out) {
+inline void bond_zero_forces(BondForces &out) {
   out.normal_force_N = 0.0;
   zero3(out.shear_force_N);
   zero3(out.moment_Nm);
@@ -152,7 +152,7 @@ inline void bond_zero_forces(BondForces& out) {
 // ShearFailure: Eq. 2 is checked. Softening: chi from c (else chi = 0, the brittle PFC bond that
 // breaks at F_max). Coulomb: shear strength tau_c - sigma tan(phi) instead of tau_c.
 template <bool Moments, bool ShearFailure, bool Softening, bool Coulomb>
-inline BondForces bond_step(const BondConstants& c, BondHistory& h, const BondKinematics& k,
+inline BondForces bond_step(const BondConstants &c, BondHistory &h, const BondKinematics &k,
                             Unloading rule) {
   BondForces out;
   out.broke = BondBreak::None;
@@ -160,7 +160,7 @@ inline BondForces bond_step(const BondConstants& c, BondHistory& h, const BondKi
     bond_zero_forces(out);
     return out;
   }
-  const double* n = k.normal;  // unit by contract (BondKinematics)
+  const double *n = k.normal;  // unit by contract (BondKinematics)
   bond_rotate_history<Moments>(h, n, k.spin_rad);
   copy3(n, h.normal_old);
   const double chi = Softening ? c.chi : 0.0;

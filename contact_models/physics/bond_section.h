@@ -28,10 +28,10 @@ inline BondConstants bond_constants_prepared(double bond_radius_m, double length
                                              double beta, double chi, double tan_phi) {
   BondConstants c;
   c.radius_m = bond_radius_m;
-  c.area_m2 = kPi * bond_radius_m * bond_radius_m;                  // A = pi Rbar^2 [m^2]
-  c.inertia_m4 = 0.25 * c.area_m2 * bond_radius_m * bond_radius_m;  // I = pi Rbar^4/4 [m^4]
-  c.polar_m4 = 2.0 * c.inertia_m4;                                  // J = 2 I [m^4]
-  const double knbar_Pa_per_m = bond_modulus_Pa / length_m;         // knbar = Ebar / L [Pa/m]
+  c.area_m2 = kPi * bond_radius_m * bond_radius_m;                     // A = pi Rbar^2 [m^2]
+  c.inertia_m4 = 0.25 * c.area_m2 * bond_radius_m * bond_radius_m;     // I = pi Rbar^4/4 [m^4]
+  c.polar_m4 = 2.0 * c.inertia_m4;                                     // J = 2 I [m^4]
+  const double knbar_Pa_per_m = bond_modulus_Pa / length_m;            // knbar = Ebar / L [Pa/m]
   const double ksbar_Pa_per_m = knbar_Pa_per_m * inv_stiffness_ratio;  // ksbar = knbar/kappabar
   c.kn_N_per_m = knbar_Pa_per_m * c.area_m2;
   c.ks_N_per_m = ksbar_Pa_per_m * c.area_m2;

@@ -40,7 +40,7 @@ inline bool unit_copy(const double n[3], double out[3]) {
 
 // cos and sin of a small spin angle: Taylor series below 1e-3 rad (the next terms are
 // below 1e-21, under double rounding), libm above.
-inline void small_angle_cos_sin(double phi, double& c, double& s) {
+inline void small_angle_cos_sin(double phi, double &c, double &s) {
   if (std::fabs(phi) < 1e-3) {
     const double p2 = phi * phi;
     c = 1.0 - 0.5 * p2 + p2 * p2 / 24.0;
@@ -54,13 +54,13 @@ inline void small_angle_cos_sin(double phi, double& c, double& s) {
 // The rotation of one step, built once and applied to every stored vector of a contact:
 // tilt from unit n_old to unit n_new, spin about n_new, re-projection (spec section 4.4).
 struct PlaneRotation {
-  double n[3];       // n_new [-]
-  double c;          // n_old . n_new [-]
-  double axb[3];     // n_old x n_new [-]
-  double inv_1pc;    // 1/(1 + c) [-]
-  bool tilt;         // false for (anti)parallel-degenerate tilt
-  bool spin;         // spin angle non-zero
-  double cs, sn;     // cos, sin of the spin angle [-]
+  double n[3];     // n_new [-]
+  double c;        // n_old . n_new [-]
+  double axb[3];   // n_old x n_new [-]
+  double inv_1pc;  // 1/(1 + c) [-]
+  bool tilt;       // false for (anti)parallel-degenerate tilt
+  bool spin;       // spin angle non-zero
+  double cs, sn;   // cos, sin of the spin angle [-]
 };
 
 inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_new[3],
@@ -77,7 +77,7 @@ inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_n
 }
 
 // Works on local copies so that the compiler need not assume v aliases r.
-inline void apply_plane_rotation(const PlaneRotation& r, double v[3]) {
+inline void apply_plane_rotation(const PlaneRotation &r, double v[3]) {
   double x = v[0], y = v[1], z = v[2];
   const double n0 = r.n[0], n1 = r.n[1], n2 = r.n[2];
   if (r.tilt) {

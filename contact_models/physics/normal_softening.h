@@ -54,7 +54,7 @@ inline double plastic_opening_m(double delta_max_m, double f_max_N, double kn_N_
 
 // Tension force on the unloading / reloading path 0 <= delta < delta_max [N] (spec 4.5).
 inline double normal_unloading_force_N(double delta_m, double f_max_N, double kn_N_per_m,
-                                       double chi, Unloading rule, const NormalState& s) {
+                                       double chi, Unloading rule, const NormalState &s) {
   if (!s.softened) return kn_N_per_m * delta_m;
   if (rule == Unloading::Elastic) return std::max(0.0, kn_N_per_m * (delta_m - s.plastic_m));
   const double f_max_env_N = normal_envelope_N(s.delta_max_m, f_max_N, kn_N_per_m, chi);
@@ -63,7 +63,7 @@ inline double normal_unloading_force_N(double delta_m, double f_max_N, double kn
 
 // Bond normal force Fb_n [N], tension positive; updates the history s (spec section 4.3).
 inline double normal_bond_force_N(double delta_n_m, double f_max_N, double kn_N_per_m, double chi,
-                                  Unloading rule, NormalState& s) {
+                                  Unloading rule, NormalState &s) {
   if (delta_n_m < 0.0) return kn_N_per_m * delta_n_m;
   if (delta_n_m < s.delta_max_m) {
     return normal_unloading_force_N(delta_n_m, f_max_N, kn_N_per_m, chi, rule, s);

@@ -31,8 +31,8 @@ static SceneRun run_in(const std::string &dir, const std::string &scene, const V
 SceneRun run_scene(const std::string &scene, const Vars &vars, int nprocs,
                    const std::string &executable) {
   static int counter = 0;
-  const fs::path dir = fs::path(SOFTBOND_TEST_WORK_DIR) /
-                       (test_dir_name() + "-" + std::to_string(++counter));
+  const fs::path dir =
+      fs::path(SOFTBOND_TEST_WORK_DIR) / (test_dir_name() + "-" + std::to_string(++counter));
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto &entry : fs::directory_iterator(SOFTBOND_SCENE_DIR))

@@ -100,8 +100,11 @@ TEST(BondedBlock, StaysStableAtNinetyPercentOfThePrintedCriticalTimestep) {
   const SceneRun probe = block({{"mode", "vibrate"}, {"steps", "0"}, {"mu", "0"}});
   const double crit = printed_critical_step(probe.screen);
   ASSERT_GT(crit, 0.0) << probe.screen.substr(0, 3000);
-  const SceneRun run = block({{"mode", "vibrate"}, {"steps", "20000"}, {"mu", "0"},
-                              {"dt", num(0.9 * crit)}, {"every", "200"}});
+  const SceneRun run = block({{"mode", "vibrate"},
+                              {"steps", "20000"},
+                              {"mu", "0"},
+                              {"dt", num(0.9 * crit)},
+                              {"every", "200"}});
   const auto rows = read_table(run.file("energy.txt"));
   ASSERT_GT(rows.size(), 90u);
   for (const auto &r : rows)
@@ -182,7 +185,8 @@ TEST(BondedBlock, CrackVtkSeriesReadsBackWithVtkReaderMatchingTheTable) {
   ASSERT_EQ(poly->GetNumberOfPoints(), static_cast<vtkIdType>(cracks.size()));
   ASSERT_EQ(poly->GetNumberOfVerts(), static_cast<vtkIdType>(cracks.size()));
   vtkPointData *pd = poly->GetPointData();
-  for (const char *name : {"mode", "normal", "radius", "step"}) ASSERT_NE(pd->GetArray(name), nullptr) << name;
+  for (const char *name : {"mode", "normal", "radius", "step"})
+    ASSERT_NE(pd->GetArray(name), nullptr) << name;
   EXPECT_EQ(pd->GetArray("normal")->GetNumberOfComponents(), 3);
   for (vtkIdType k = 0; k < poly->GetNumberOfPoints(); ++k) {
     EXPECT_EQ(pd->GetArray("mode")->GetTuple1(k), std::get<3>(cracks[k]));

@@ -70,8 +70,10 @@ class SofteningCoefficient : public ::testing::TestWithParam<double> {};
 
 TEST_P(SofteningCoefficient, PullBreaksInTensionOnTheEnvelopeWithoutNaN) {
   const double chi = GetParam(), R = 1e-3;
-  const Outcome o = run_case({{"motion", "pull"}, {"chi", num(chi)},
-                              {"rate", num(pull_rate(chi, R, R))}, {"steps", "12000"}});
+  const Outcome o = run_case({{"motion", "pull"},
+                              {"chi", num(chi)},
+                              {"rate", num(pull_rate(chi, R, R))},
+                              {"steps", "12000"}});
   ASSERT_TRUE(all_finite(o.rows));
   EXPECT_EQ(o.n_cracks, 1) << "exactly one recorded break";
   EXPECT_EQ(o.mode, 1) << "tensile (Eq. 1)";
@@ -93,8 +95,8 @@ INSTANTIATE_TEST_SUITE_P(HardCases, SofteningCoefficient,
 
 TEST(HardCases, TinyShearToNormalStrengthRatioBreaksInShearWithoutNaN) {
   // tau_c / sigma_c = 0.01: shear sliding breaks the bond almost at once.
-  const Outcome o = run_case(
-      {{"motion", "shear"}, {"tau", "1.5e5"}, {"steps", "2000"}, {"rate", "0.01"}});
+  const Outcome o =
+      run_case({{"motion", "shear"}, {"tau", "1.5e5"}, {"steps", "2000"}, {"rate", "0.01"}});
   ASSERT_TRUE(all_finite(o.rows));
   EXPECT_EQ(o.n_cracks, 1);
   EXPECT_EQ(o.mode, 2) << "shear (Eq. 2)";
@@ -104,8 +106,8 @@ TEST(HardCases, HugeShearToNormalStrengthRatioShearedPairBreaksInTensionWithoutN
   // tau_c / sigma_c = 1000: sliding 0.2 mm stretches the bond (d^2 = d0^2 + u^2)
   // to delta_c long before the shear strength is reached; the contact plane
   // turns by ~0.1 rad on the way.
-  const Outcome o = run_case(
-      {{"motion", "shear"}, {"tau", "1.5e10"}, {"steps", "30000"}, {"rate", "0.1"}});
+  const Outcome o =
+      run_case({{"motion", "shear"}, {"tau", "1.5e10"}, {"steps", "30000"}, {"rate", "0.1"}});
   ASSERT_TRUE(all_finite(o.rows));
   EXPECT_EQ(o.n_cracks, 1);
   EXPECT_EQ(o.mode, 1);
@@ -113,7 +115,9 @@ TEST(HardCases, HugeShearToNormalStrengthRatioShearedPairBreaksInTensionWithoutN
 
 TEST(HardCases, OneToTenRadiusPairFollowsItsEnvelopeAndBreaksInTension) {
   const double r1 = 1e-3, r2 = 1e-4, chi = 6.67;
-  const Outcome o = run_case({{"motion", "pull"}, {"r2", "1e-4"}, {"steps", "12000"},
+  const Outcome o = run_case({{"motion", "pull"},
+                              {"r2", "1e-4"},
+                              {"steps", "12000"},
                               {"rate", num(pull_rate(chi, r1, r2))}});
   ASSERT_TRUE(all_finite(o.rows));
   EXPECT_EQ(o.n_cracks, 1);

@@ -17,19 +17,19 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Scene defaults (tests/liggghts/scenes/bond_properties.in, two_particle.in).
-constexpr double R = 1e-3;          // both radii [m]
-constexpr double Eb = 20e9;         // bond modulus [Pa]
-constexpr double kappab = 4.0;      // bond stiffness ratio [-]
-constexpr double sigma_c = 15e6;    // normal bond strength [Pa]
-constexpr double chi = 6.67;        // softening coefficient [-]
-constexpr double dt = 1e-7;         // time step [s]
-constexpr double A = kPi * R * R;   // bond area [m^2]
+constexpr double R = 1e-3;         // both radii [m]
+constexpr double Eb = 20e9;        // bond modulus [Pa]
+constexpr double kappab = 4.0;     // bond stiffness ratio [-]
+constexpr double sigma_c = 15e6;   // normal bond strength [Pa]
+constexpr double chi = 6.67;       // softening coefficient [-]
+constexpr double dt = 1e-7;        // time step [s]
+constexpr double A = kPi * R * R;  // bond area [m^2]
 constexpr double I = kPi * R * R * R * R / 4.0;
 constexpr double J = 2.0 * I;
-constexpr double knbar = Eb / (2 * R);      // [Pa/m]
-constexpr double kl = knbar * A;             // k_l [N/m]
-constexpr double Fmax = sigma_c * A;         // [N]
-constexpr double delta1 = Fmax / kl;         // [m]
+constexpr double knbar = Eb / (2 * R);         // [Pa/m]
+constexpr double kl = knbar * A;               // k_l [N/m]
+constexpr double Fmax = sigma_c * A;           // [N]
+constexpr double delta1 = Fmax / kl;           // [m]
 constexpr double deltac = delta1 * (1 + chi);  // Ma & Huang Eq. 3 [m]
 
 // Columns of two_particle.in's output.
@@ -89,8 +89,8 @@ TEST(TwoParticleBond, BrittleBondWithZeroChiBreaksAtPeakForce) {
 
 TEST(TwoParticleBond, ShearGrowsElasticallyThenBreaksAtShearStrength) {
   const double tau_c = 5e6;
-  const SceneRun run = two_particle(
-      {{"motion", "shear"}, {"tau", "5e6"}, {"steps", "3000"}, {"every", "1"}});
+  const SceneRun run =
+      two_particle({{"motion", "shear"}, {"tau", "5e6"}, {"steps", "3000"}, {"every", "1"}});
   const auto rows = read_table(run.file("motion.txt"));
   const double ksA = kl / kappab;
   const double u_break = tau_c * A / ksA;  // Eq. 2 with Mt = 0 [m]
@@ -104,8 +104,8 @@ TEST(TwoParticleBond, ShearGrowsElasticallyThenBreaksAtShearStrength) {
 }
 
 TEST(TwoParticleBond, BendingBreaksWhenEdgeStretchReachesCriticalStretch) {
-  const SceneRun run = two_particle(
-      {{"motion", "bend"}, {"rate", "10"}, {"steps", "13000"}, {"every", "1"}});
+  const SceneRun run =
+      two_particle({{"motion", "bend"}, {"rate", "10"}, {"steps", "13000"}, {"every", "1"}});
   const auto rows = read_table(run.file("motion.txt"));
   const double knI = knbar * I;
   const double theta_break = deltac / R;  // Eq. 1 with delta_n = 0, beta = 1 [rad]
@@ -136,14 +136,15 @@ TEST(TwoParticleBond, TwistBreaksWhenTorsionalShearStressReachesShearStrength) {
 
 TEST(TwoParticleBond, RigidRotationThrough360DegreesProducesNoBondForce) {
   // omega = 100 rad/s, dt = 1e-7 s: 2 pi / (100 dt) = 628,319 steps per turn.
-  const SceneRun run = two_particle(
-      {{"motion", "rotate"}, {"rate", "100"}, {"steps", "630000"}, {"every", "1000"}});
+  const SceneRun run =
+      two_particle({{"motion", "rotate"}, {"rate", "100"}, {"steps", "630000"}, {"every", "1000"}});
   const auto rows = read_table(run.file("motion.txt"));
   ASSERT_GT(rows.size(), 600u);
   double worst_force = 0.0, worst_torque = 0.0;
   for (const auto &r : rows) {
     worst_force = std::max({worst_force, std::fabs(r[kFx]), std::fabs(r[kFy]), std::fabs(r[kFz])});
-    worst_torque = std::max({worst_torque, std::fabs(r[kTx]), std::fabs(r[kTy]), std::fabs(r[kTz])});
+    worst_torque =
+        std::max({worst_torque, std::fabs(r[kTx]), std::fabs(r[kTy]), std::fabs(r[kTz])});
   }
   // Round-off: positions ~1e-3 m carry ~2e-19 m of rounding, times k_l ~ 3e7 N/m
   // gives ~1e-11 N; 1e-9 of F_max (4.7e-8 N) bounds that with margin.
@@ -155,8 +156,8 @@ TEST(TwoParticleBond, BondPersistsWhileSeparatedAcrossForcedNeighbourRebuilds) {
   // Pull to 0.9 delta_c (into the softening branch, surfaces apart) with a
   // neighbour rebuild on every step; the force must keep following the envelope.
   const int steps = static_cast<int>(0.9 * deltac / (0.01 * dt));
-  const SceneRun run = two_particle(
-      {{"motion", "pull"}, {"steps", std::to_string(steps)}, {"rebuild", "1"}});
+  const SceneRun run =
+      two_particle({{"motion", "pull"}, {"steps", std::to_string(steps)}, {"rebuild", "1"}});
   const auto rows = read_table(run.file("motion.txt"));
   ASSERT_FALSE(rows.empty());
   const auto &last = rows.back();
@@ -170,8 +171,8 @@ TEST(TwoParticleBond, BondPersistsWhileSeparatedAcrossForcedNeighbourRebuilds) {
 TEST(TwoParticleBond, BreakStepIsTheSameOnTwoRanksWithThePairCrossingTheBoundary) {
   // The pair starts left of x = 0 (the 2-rank boundary) and drifts right while
   // being pulled, so both particles migrate between ranks before the break.
-  Vars vars = {{"motion", "pull"}, {"steps", "12000"}, {"every", "1"},
-               {"shift", "-0.003"}, {"drift", "3"}};
+  Vars vars = {
+      {"motion", "pull"}, {"steps", "12000"}, {"every", "1"}, {"shift", "-0.003"}, {"drift", "3"}};
   const SceneRun one = two_particle(vars, 1);
   vars.insert(vars.end(), {{"px", "2"}, {"py", "1"}, {"pz", "1"}});
   const SceneRun two = two_particle(vars, 2);
@@ -186,8 +187,11 @@ TEST(TwoParticleBond, BreakStepIsTheSameOnTwoRanksWithThePairCrossingTheBoundary
 TEST(TwoParticleBond, PairThatTouchesOnlyAfterInstallationGetsNoBond) {
   // 1 um apart at installation (tolerance 1e-6 (R1+R2)/2 = 1 nm), then pushed
   // 1 um into overlap and pulled back: only the point contact acts.
-  const SceneRun run = two_particle({{"motion", "approach"}, {"gap0", "1e-6"},
-                                     {"rate", "0.01"}, {"steps", "4000"}, {"every", "1"}});
+  const SceneRun run = two_particle({{"motion", "approach"},
+                                     {"gap0", "1e-6"},
+                                     {"rate", "0.01"},
+                                     {"steps", "4000"},
+                                     {"every", "1"}});
   EXPECT_NE(run.screen.find("installed 0 bonds"), std::string::npos);
   const auto rows = read_table(run.file("motion.txt"));
   ASSERT_GT(rows.size(), 3000u);
@@ -204,8 +208,8 @@ TEST(TwoParticleBond, PairThatTouchesOnlyAfterInstallationGetsNoBond) {
 }
 
 TEST(TwoParticleBond, MomentsOffCarriesNoBendingMomentAndNeverBreaksInBending) {
-  const SceneRun run = two_particle({{"motion", "bend"}, {"rate", "10"}, {"steps", "13000"},
-                                     {"moments", "off"}});
+  const SceneRun run =
+      two_particle({{"motion", "bend"}, {"rate", "10"}, {"steps", "13000"}, {"moments", "off"}});
   const auto rows = read_table(run.file("motion.txt"));
   for (const auto &r : rows) EXPECT_EQ(r[kTz], 0.0) << r[kStep];
   EXPECT_EQ(first_zero_step(rows), rows.front()[kStep]) << "nothing ever acts";
@@ -213,8 +217,8 @@ TEST(TwoParticleBond, MomentsOffCarriesNoBendingMomentAndNeverBreaksInBending) {
 }
 
 TEST(TwoParticleBond, ShearFailureOffLetsShearGrowPastTheShearStrength) {
-  const SceneRun run = two_particle({{"motion", "shear"}, {"tau", "5e6"}, {"steps", "3000"},
-                                     {"shear", "off"}});
+  const SceneRun run =
+      two_particle({{"motion", "shear"}, {"tau", "5e6"}, {"steps", "3000"}, {"shear", "off"}});
   const auto rows = read_table(run.file("motion.txt"));
   const double ksA = kl / kappab, u = rows.back()[kStep] * 0.01 * dt;
   EXPECT_GT(u, 1.4 * 5e6 * A / ksA) << "well past the shear strength";
@@ -224,8 +228,8 @@ TEST(TwoParticleBond, ShearFailureOffLetsShearGrowPastTheShearStrength) {
 }
 
 TEST(TwoParticleBond, SofteningOffMakesTheBondBrittleWhateverChi) {
-  const SceneRun run = two_particle(
-      {{"motion", "pull"}, {"soft", "off"}, {"steps", "3000"}, {"every", "1"}});
+  const SceneRun run =
+      two_particle({{"motion", "pull"}, {"soft", "off"}, {"steps", "3000"}, {"every", "1"}});
   const auto rows = read_table(run.file("motion.txt"));
   EXPECT_NEAR(first_zero_step(rows), delta1 / (0.01 * dt), 1.0) << "breaks at F_max";
   const auto cracks = softbond_test::read_csv(run.file("cracks.csv"));

@@ -36,22 +36,22 @@ inline softbond::BondKinematics at_stretch(double delta_m, double d0_m = kD0_m) 
 }
 
 // Full-featured law (moments, shear failure, softening), constant tau_c.
-inline softbond::BondForces step(const softbond::BondConstants& c, softbond::BondHistory& h,
-                                 const softbond::BondKinematics& k,
+inline softbond::BondForces step(const softbond::BondConstants &c, softbond::BondHistory &h,
+                                 const softbond::BondKinematics &k,
                                  softbond::Unloading rule = softbond::Unloading::Secant) {
   return softbond::bond_step<true, true, true, false>(c, h, k, rule);
 }
 
-inline double f_max_N(const softbond::BondConstants& c, double sigma_c_Pa = kSigmaC_Pa) {
+inline double f_max_N(const softbond::BondConstants &c, double sigma_c_Pa = kSigmaC_Pa) {
   return sigma_c_Pa * c.area_m2;
 }
 
-inline double delta1_m(const softbond::BondConstants& c) { return f_max_N(c) / c.kn_N_per_m; }
+inline double delta1_m(const softbond::BondConstants &c) { return f_max_N(c) / c.kn_N_per_m; }
 
-inline double delta_c_m(const softbond::BondConstants& c) { return (1.0 + c.chi) * delta1_m(c); }
+inline double delta_c_m(const softbond::BondConstants &c) { return (1.0 + c.chi) * delta1_m(c); }
 
 // Analytic envelope of Ma & Huang Fig. 1, written independently of normal_softening.h.
-inline double analytic_envelope_N(const softbond::BondConstants& c, double delta_m) {
+inline double analytic_envelope_N(const softbond::BondConstants &c, double delta_m) {
   const double d1 = delta1_m(c);
   if (delta_m <= d1) return c.kn_N_per_m * delta_m;
   if (c.chi == 0.0 || delta_m >= delta_c_m(c)) return 0.0;

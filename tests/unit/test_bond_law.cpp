@@ -139,7 +139,7 @@ TEST(BondLaw, HugeCompressionNeverSoftensOrBreaks) {
 }
 
 // Shears particle 2 along +y in n_steps equal increments of size ds_m until the bond breaks.
-BondForces shear_until_break(const softbond::BondConstants& c, BondHistory& h, double delta_m,
+BondForces shear_until_break(const softbond::BondConstants &c, BondHistory &h, double delta_m,
                              double ds_m, bool coulomb, int max_steps = 100000) {
   BondKinematics k = at_stretch(delta_m);
   k.dshear_m[1] = ds_m;
@@ -153,7 +153,7 @@ BondForces shear_until_break(const softbond::BondConstants& c, BondHistory& h, d
 }
 
 // Shear displacement that raises |Fs|/A by stress_Pa.
-double shear_disp_for_stress_m(const softbond::BondConstants& c, double stress_Pa) {
+double shear_disp_for_stress_m(const softbond::BondConstants &c, double stress_Pa) {
   return stress_Pa * c.area_m2 / c.ks_N_per_m;
 }
 

@@ -22,7 +22,7 @@ double env(double delta_m, double chi = kChi) {
   return softbond::normal_envelope_N(delta_m, kFmax_N, kKn_N_per_m, chi);
 }
 
-double force(double delta_m, NormalState& s, Unloading rule) {
+double force(double delta_m, NormalState &s, Unloading rule) {
   return softbond::normal_bond_force_N(delta_m, kFmax_N, kKn_N_per_m, kChi, rule, s);
 }
 

@@ -52,53 +52,53 @@ inline void small_angle_cos_sin(double phi, double &c, double &s) {
 }
 
 // The rotation of one step, built once and applied to every stored vector of a contact:
-// tilt from unit n_old to unit n_new, spin about n_new, re-projection (spec section 4.4).
+// tilt from unit n_old to unit n_new, then spin about n_new, as one unit quaternion
+// q = q_spin q_tilt; then re-projection onto the new plane (spec section 4.4).
+// q_tilt = (1 + c, n_old x n_new)/sqrt(2(1 + c)) is the minimal rotation (skipped for
+// antiparallel normals); q_spin = (cos(phi/2), sin(phi/2) n_new).
 struct PlaneRotation {
-  double n[3];     // n_new [-]
-  double c;        // n_old . n_new [-]
-  double axb[3];   // n_old x n_new [-]
-  double inv_1pc;  // 1/(1 + c) [-]
-  bool tilt;       // false for (anti)parallel-degenerate tilt
-  bool spin;       // spin angle non-zero
-  double cs, sn;   // cos, sin of the spin angle [-]
+  double n[3];  // n_new [-]
+  double w;     // scalar part of q [-]
+  double u[3];  // vector part of q [-]
 };
 
 inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_new[3],
                                          double spin_rad) {
   PlaneRotation r;
   copy3(n_new, r.n);
-  r.c = dot3(n_old, n_new);
-  r.tilt = r.c > -1.0 + 1e-12;
-  cross3(n_old, n_new, r.axb);
-  r.inv_1pc = r.tilt ? 1.0 / (1.0 + r.c) : 0.0;
-  r.spin = spin_rad != 0.0;
-  small_angle_cos_sin(spin_rad, r.cs, r.sn);
+  const double c = dot3(n_old, n_new);
+  double tw = 1.0, tu[3] = {0.0, 0.0, 0.0};  // q_tilt
+  if (c > -1.0 + 1e-12) {
+    cross3(n_old, n_new, tu);
+    const double inv = 1.0 / std::sqrt(2.0 * (1.0 + c));
+    tw = (1.0 + c) * inv;
+    for (int i = 0; i < 3; ++i) tu[i] *= inv;
+  }
+  double ch, sh;  // cos, sin of phi/2
+  small_angle_cos_sin(0.5 * spin_rad, ch, sh);
+  const double su[3] = {sh * n_new[0], sh * n_new[1], sh * n_new[2]};
+  double sxt[3];
+  cross3(su, tu, sxt);
+  r.w = ch * tw - dot3(su, tu);  // (ch, su) (tw, tu)
+  for (int i = 0; i < 3; ++i) r.u[i] = ch * tu[i] + tw * su[i] + sxt[i];
   return r;
 }
 
-// Works on local copies so that the compiler need not assume v aliases r.
+// v' = v + 2w (u x v) + 2 u x (u x v), then v' - (v'.n) n. Works on local copies so
+// that the compiler need not assume v aliases r.
 inline void apply_plane_rotation(const PlaneRotation &r, double v[3]) {
-  double x = v[0], y = v[1], z = v[2];
-  const double n0 = r.n[0], n1 = r.n[1], n2 = r.n[2];
-  if (r.tilt) {
-    const double a0 = r.axb[0], a1 = r.axb[1], a2 = r.axb[2];
-    const double w = (a0 * x + a1 * y + a2 * z) * r.inv_1pc;
-    const double tx = r.c * x + (a1 * z - a2 * y) + w * a0;
-    const double ty = r.c * y + (a2 * x - a0 * z) + w * a1;
-    const double tz = r.c * z + (a0 * y - a1 * x) + w * a2;
-    x = tx, y = ty, z = tz;
-  }
-  if (r.spin) {
-    const double kv = (n0 * x + n1 * y + n2 * z) * (1.0 - r.cs);
-    const double sx = x * r.cs + (n1 * z - n2 * y) * r.sn + n0 * kv;
-    const double sy = y * r.cs + (n2 * x - n0 * z) * r.sn + n1 * kv;
-    const double sz = z * r.cs + (n0 * y - n1 * x) * r.sn + n2 * kv;
-    x = sx, y = sy, z = sz;
-  }
-  const double vn = n0 * x + n1 * y + n2 * z;  // re-projection onto the plane
-  v[0] = x - vn * n0;
-  v[1] = y - vn * n1;
-  v[2] = z - vn * n2;
+  const double x = v[0], y = v[1], z = v[2];
+  const double u0 = r.u[0], u1 = r.u[1], u2 = r.u[2];
+  const double t0 = 2.0 * (u1 * z - u2 * y);  // t = 2 u x v
+  const double t1 = 2.0 * (u2 * x - u0 * z);
+  const double t2 = 2.0 * (u0 * y - u1 * x);
+  const double rx = x + r.w * t0 + (u1 * t2 - u2 * t1);
+  const double ry = y + r.w * t1 + (u2 * t0 - u0 * t2);
+  const double rz = z + r.w * t2 + (u0 * t1 - u1 * t0);
+  const double vn = r.n[0] * rx + r.n[1] * ry + r.n[2] * rz;  // re-projection
+  v[0] = rx - vn * r.n[0];
+  v[1] = ry - vn * r.n[1];
+  v[2] = rz - vn * r.n[2];
 }
 
 // Spec section 4.4. spin_rad = ((w1 + w2)/2 . n) dt [rad]. The normals need not be exactly

@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_args.h"
 #include "modify.h"
 #include "update.h"
 
@@ -20,22 +21,9 @@ namespace {
 
 constexpr const char *kStyle = "fix damping/local";
 
-double parse_number(LAMMPS_NS::Error *error, const char *keyword, const char *text) {
-  char *end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') {
-    std::ostringstream s;
-    s << kStyle << ": keyword '" << keyword << "' expects a number, got '" << text << "'";
-    error->all(FLERR, s.str().c_str());
-  }
-  return v;
-}
-
 void check_coefficient(LAMMPS_NS::Error *error, const char *keyword, double v) {
   if (v >= 0.0 && v < 1.0) return;  // also rejects NaN
-  std::ostringstream s;
-  s << kStyle << ": " << keyword << " = " << v << " is out of range; accepted range [0, 1)";
-  error->all(FLERR, s.str().c_str());
+  out_of_range(error, kStyle, keyword, v, "[0, 1)");
 }
 
 inline double sign(double x) { return (x > 0.0) - (x < 0.0); }
@@ -61,7 +49,7 @@ FixDampingLocal::FixDampingLocal(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
       s << kStyle << ": keyword '" << key << "' needs a value";
       error->all(FLERR, s.str().c_str());
     }
-    const double v = parse_number(error, arg[a], arg[a + 1]);
+    const double v = parse_number(error, kStyle, arg[a], arg[a + 1]);
     check_coefficient(error, key.c_str(), v);
     (key == "alpha" ? alpha_ : alpha_r_) = v;
   }

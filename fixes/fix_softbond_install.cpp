@@ -6,29 +6,13 @@
 #include <string>
 
 #include "error.h"
+#include "fix_args.h"
 #include "softbond_runtime.h"
 
 namespace softbond {
 namespace {
 
 constexpr const char *kStyle = "fix softbond/install";
-
-double parse_number(LAMMPS_NS::Error *error, const char *keyword, const char *text) {
-  char *end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') {
-    std::ostringstream s;
-    s << kStyle << ": keyword '" << keyword << "' expects a number, got '" << text << "'";
-    error->all(FLERR, s.str().c_str());
-  }
-  return v;
-}
-
-void out_of_range(LAMMPS_NS::Error *error, const char *keyword, double v, const char *range) {
-  std::ostringstream s;
-  s << kStyle << ": " << keyword << " = " << v << " is out of range; accepted range " << range;
-  error->all(FLERR, s.str().c_str());
-}
 
 }  // namespace
 
@@ -44,14 +28,14 @@ FixSoftbondInstall::FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **
       s << kStyle << ": keyword '" << key << "' needs a value";
       error->all(FLERR, s.str().c_str());
     }
-    const double v = parse_number(error, arg[a], arg[a + 1]);
+    const double v = parse_number(error, kStyle, arg[a], arg[a + 1]);
     if (key == "gap") {
       if (!(v >= 0.0 && v <= 2.0 * SoftbondRuntime::kMaxGapFactor))
-        out_of_range(error, "gap", v, "[0, 0.04] (gap / mean radius)");
+        out_of_range(error, kStyle, "gap", v, "[0, 0.04] (gap / mean radius)");
       gap_factor_ = v;
     } else if (key == "seed") {
       if (!(v >= 0.0) || v != static_cast<long long>(v))
-        out_of_range(error, "seed", v, ">= 0, integer");
+        out_of_range(error, kStyle, "seed", v, ">= 0, integer");
       seed_ = static_cast<long long>(v);
     } else {
       std::ostringstream s;

@@ -48,21 +48,9 @@ inline BondConstants bond_constants_from_section(double bond_radius_m, double le
                                                  double bond_modulus_Pa,
                                                  double bond_stiffness_ratio, double beta,
                                                  double chi, double friction_angle_rad) {
-  BondConstants c{};
-  c.radius_m = bond_radius_m;
-  c.area_m2 = kPi * bond_radius_m * bond_radius_m;                      // A = pi Rbar^2 [m^2]
-  c.inertia_m4 = 0.25 * c.area_m2 * bond_radius_m * bond_radius_m;      // I = pi Rbar^4/4 [m^4]
-  c.polar_m4 = 2.0 * c.inertia_m4;                                      // J = 2 I [m^4]
-  const double knbar_Pa_per_m = bond_modulus_Pa / length_m;             // knbar = Ebar / L [Pa/m]
-  const double ksbar_Pa_per_m = knbar_Pa_per_m / bond_stiffness_ratio;  // ksbar = knbar/kappabar
-  c.kn_N_per_m = knbar_Pa_per_m * c.area_m2;
-  c.ks_N_per_m = ksbar_Pa_per_m * c.area_m2;
-  c.bend_Nm_per_rad = knbar_Pa_per_m * c.inertia_m4;
-  c.twist_Nm_per_rad = ksbar_Pa_per_m * c.polar_m4;
-  c.beta = beta;
-  c.chi = chi;
-  c.tan_phi = std::tan(friction_angle_rad);
-  return c;
+  return bond_constants_prepared(bond_radius_m, length_m, bond_modulus_Pa,
+                                 1.0 / bond_stiffness_ratio, beta, chi,
+                                 std::tan(friction_angle_rad));
 }
 
 // Ball-ball bond: Rbar = lambda min(R1, R2), L = R1 + R2 (spec section 3).

@@ -12,6 +12,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "fix_args.h"
 #include "group.h"
 #include "input.h"
 #include "modify.h"
@@ -29,19 +30,8 @@ struct DoubleInt {  // layout of MPI_DOUBLE_INT
   int tag;
 };
 
-double parse_number(LAMMPS_NS::Error *error, const char *keyword, const char *text) {
-  char *end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') {
-    std::ostringstream s;
-    s << kStyle << ": keyword '" << keyword << "' expects a number, got '" << text << "'";
-    error->all(FLERR, s.str().c_str());
-  }
-  return v;
-}
-
 int parse_count(LAMMPS_NS::Error *error, const char *keyword, const char *text, int lo, int hi) {
-  const double v = parse_number(error, keyword, text);
+  const double v = parse_number(error, kStyle, keyword, text);
   if (!(v >= lo && v <= hi) || v != std::floor(v)) {
     std::ostringstream s;
     s << kStyle << ": " << keyword << " = " << text << " is out of range; accepted range [" << lo
@@ -80,7 +70,7 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
       b.var = text + 2;
     } else {
       b.kind = Bound::Value;
-      b.value = parse_number(error, key, text);
+      b.value = parse_number(error, kStyle, key, text);
     }
   };
   bool have_pressure = false;
@@ -117,8 +107,8 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
       } else {
         if (a + 2 >= narg) error->all(FLERR, "fix softbond/membrane: keyword 'center' needs two values or auto");
         auto_center_ = false;
-        c1_ = parse_number(error, "center", val);
-        c2_ = parse_number(error, "center", arg[a + 2]);
+        c1_ = parse_number(error, kStyle, "center", val);
+        c2_ = parse_number(error, kStyle, "center", arg[a + 2]);
         a++;
       }
     } else if (key == "ntheta") {
@@ -138,7 +128,7 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
     } else if (key == "hi") {
       bound("hi", val, hi_, true);
     } else if (key == "shell") {
-      shell_ = parse_number(error, "shell", val);
+      shell_ = parse_number(error, kStyle, "shell", val);
       if (!(shell_ > 0.0)) error->all(FLERR, "fix softbond/membrane: shell must be > 0 [m]");
     } else {
       std::ostringstream s;

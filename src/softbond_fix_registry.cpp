@@ -4,6 +4,7 @@
 #include "fix_softbond_energy.h"
 #include "fix_damping_local.h"
 #include "fix_softbond_install.h"
+#include "fix_softbond_membrane.h"
 #include "lammps.h"
 #include "modify.h"
 #include "softbond_private_access.h"
@@ -24,6 +25,7 @@ void register_fix_styles(LAMMPS_NS::LAMMPS *lmp) {
   map["softbond/install"] = &create_fix<FixSoftbondInstall>;
   map["softbond/cracks"] = &create_fix<FixSoftbondCracks>;
   map["softbond/energy"] = &create_fix<FixSoftbondEnergy>;
+  map["softbond/membrane"] = &create_fix<FixSoftbondMembrane>;
 }
 
 }  // namespace softbond

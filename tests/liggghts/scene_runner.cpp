@@ -94,11 +94,14 @@ CsvTable read_csv(const std::string &path) {
   CsvTable t;
   std::ifstream in(path);
   std::string line;
-  if (!std::getline(in, line)) return t;
+  while (std::getline(in, line) && !line.empty() && line[0] == '#') {
+  }
+  if (line.empty()) return t;
   std::istringstream h(line);
   std::string cell;
   while (std::getline(h, cell, ',')) t.header.push_back(cell);
   while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
     std::istringstream s(line);
     std::vector<double> row;
     while (std::getline(s, cell, ',')) row.push_back(std::stod(cell));

@@ -1,0 +1,210 @@
+// CI-sized lab tests (examples/lab/in.ucs, in.uts): a tiny bonded cylinder
+// (D = 12 mm, H = 24 mm, ~320 particles, made once per suite with
+// examples/genesis/make-sample) is compressed between moving platens and
+// pulled by gripped ends.  Each scene must run end to end, stop itself at
+// 80 % of the peak past the peak, and post/analyze-run must produce a
+// summary.json with a positive strength.  A short compression on 2 MPI ranks
+// must reproduce 1 rank (both read the same sample.data, so atom IDs and
+// bond strengths match).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "scene_runner.h"
+
+using softbond_test::read_text;
+using softbond_test::run_scene;
+using softbond_test::SceneRun;
+using softbond_test::Vars;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRepo = SOFTBOND_REPO_DIR;
+const std::string kLab = kRepo + "/examples/lab";
+constexpr double kDiameter = 0.012, kHeight = 0.024;
+
+struct Curve {
+  std::vector<double> step, strain, stress, lateral, tensile, shear;
+};
+
+// stress_strain.csv: header row, then comma-separated numbers.
+Curve read_curve(const std::string &path) {
+  Curve c;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "step,time_s,strain_axial,stress_axial_pa,strain_lateral,n_tensile,n_shear");
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<double> v;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
+    if (v.size() != 7) continue;
+    c.step.push_back(v[0]);
+    c.strain.push_back(v[2]);
+    c.stress.push_back(v[3]);
+    c.lateral.push_back(v[4]);
+    c.tensile.push_back(v[5]);
+    c.shear.push_back(v[6]);
+  }
+  return c;
+}
+
+// A numeric member of a flat JSON object (NaN if absent or null).
+double json_number(const std::string &text, const std::string &key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\"\\s*:\\s*([-+0-9.eE]+)");
+  return std::regex_search(text, m, re) ? std::stod(m[1]) : NAN;
+}
+
+std::string json_string(const std::string &text, const std::string &key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\"\\s*:\\s*\"([^\"]*)\"");
+  return std::regex_search(text, m, re) ? std::string(m[1]) : "";
+}
+
+class LabTest : public ::testing::Test {
+ protected:
+  static std::string sample_dir_;
+
+  static void SetUpTestSuite() {
+    // One sample per process: ctest runs each test in its own process,
+    // possibly in parallel (ctest -j), so the directory is per PID.
+    sample_dir_ = std::string(SOFTBOND_TEST_WORK_DIR) + "/lab-tiny-sample-" +
+                  std::to_string(::getpid());
+    fs::remove_all(sample_dir_);
+    fs::create_directories(SOFTBOND_TEST_WORK_DIR);
+    std::ostringstream cmd;
+    cmd << kRepo << "/examples/genesis/make-sample --shape cylinder --diameter " << kDiameter
+        << " --height " << kHeight << " --seed 3 --out " << sample_dir_ << " --exe "
+        << softbond_test::softbond_executable() << " > " << sample_dir_ << ".log 2>&1";
+    const int status = std::system(cmd.str().c_str());
+    ASSERT_EQ(status, 0) << "make-sample failed: " << read_text(sample_dir_ + ".log");
+  }
+
+  // Runs examples/lab/in.<test> with outputs in RUN/out.
+  SceneRun lab(const std::string &test, Vars vars, int np = 1) {
+    if (!fs::exists(sample_dir_ + "/sample.data")) ADD_FAILURE() << "no tiny sample";
+    vars.insert(vars.begin(), {{"labdir", kLab},
+                               {"sampledir", sample_dir_},
+                               {"outdir", "out"},
+                               {"D0", std::to_string(kDiameter)},
+                               {"np", std::to_string(np)}});
+    SceneRun run = run_scene(kLab + "/in." + test, vars, np);
+    EXPECT_EQ(run.exit_code, 0) << run.screen.substr(0, 4000);
+    return run;
+  }
+
+  // post/analyze-run on RUN/out; returns summary.json.
+  std::string analyze(const SceneRun &run) {
+    const std::string out = run.dir + "/out";
+    const std::string cmd = kRepo + "/post/analyze-run " + out + " > " + out +
+                            "/analyze.txt 2> " + out + "/analyze.log";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(out + "/analyze.log");
+    return read_text(out + "/summary.json");
+  }
+
+  // Shared checks of a complete test: stopped itself past the peak at 80 %.
+  void expect_stopped_at_80_percent(const SceneRun &run, const std::string &test) {
+    const std::string stop = read_text(run.file("out/stop.json"));
+    EXPECT_EQ(json_string(stop, "stop_reason"), "post_peak") << stop;
+    const Curve c = read_curve(run.file("out/stress_strain.csv"));
+    ASSERT_GE(c.stress.size(), 5u);
+    size_t ipk = 0;
+    for (size_t i = 0; i < c.stress.size(); ++i)
+      if (c.stress[i] > c.stress[ipk]) ipk = i;
+    const double peak = c.stress[ipk];
+    EXPECT_GT(peak, 0.0);
+    EXPECT_LT(ipk, c.stress.size() - 1) << "no row after the peak";
+    // The last row is the first check below 80 % of the peak.
+    EXPECT_LT(c.stress.back(), 0.8 * peak);
+    for (size_t i = ipk; i + 1 < c.stress.size(); ++i) EXPECT_GE(c.stress[i], 0.8 * peak);
+    EXPECT_NEAR(json_number(stop, "peak_stress_pa"), peak, 1e-6 * peak);
+    EXPECT_GT(c.tensile.back() + c.shear.back(), 0.0) << "no cracks at all";
+    // Monotonic loading: strain increases row by row.
+    for (size_t i = 1; i < c.strain.size(); ++i) EXPECT_GT(c.strain[i], c.strain[i - 1]);
+    const std::string tj = read_text(run.file("out/test.json"));
+    EXPECT_EQ(json_string(tj, "test"), test);
+    EXPECT_NEAR(json_number(tj, "chi"), 6.67, 1e-12);
+    EXPECT_TRUE(fs::exists(run.file("out/cracks.csv")));
+    EXPECT_TRUE(fs::exists(run.file("out/cracks.pvd")));
+    EXPECT_TRUE(fs::exists(run.file("out/particles")));
+  }
+};
+std::string LabTest::sample_dir_;
+
+TEST_F(LabTest, UcsStopsAtEightyPercentPostPeakAndAnalyzes) {
+  const SceneRun run = lab("ucs", {{"rate", "5"}});
+  expect_stopped_at_80_percent(run, "ucs");
+  const std::string summary = analyze(run);
+  const double ucs = json_number(summary, "ucs_mpa");
+  EXPECT_GT(ucs, 0.0) << summary;
+  EXPECT_LT(ucs, 500.0) << summary;
+  EXPECT_NE(summary.find("\"reached_80_post_peak\": true"), std::string::npos) << summary;
+  // Compression: the shell bulges, so nu > 0 (analyze-run's sign rule).
+  EXPECT_GT(json_number(summary, "poisson"), 0.0) << summary;
+  EXPECT_GT(json_number(summary, "young_gpa"), 1.0) << summary;
+}
+
+TEST_F(LabTest, UtsStopsAtEightyPercentPostPeakAndAnalyzes) {
+  const SceneRun run = lab("uts", {{"rate", "5"}});
+  expect_stopped_at_80_percent(run, "uts");
+  const std::string summary = analyze(run);
+  const double uts = json_number(summary, "uts_mpa");
+  EXPECT_GT(uts, 0.0) << summary;
+  EXPECT_LT(uts, 100.0) << summary;
+  EXPECT_NE(summary.find("\"reached_80_post_peak\": true"), std::string::npos) << summary;
+  // Tension: grips hold their z speed, so the strain is exactly 2 v t / L0.
+  const std::string tj = read_text(run.file("out/test.json"));
+  EXPECT_GT(json_number(tj, "n_grip_bottom"), 10.0);
+  EXPECT_GT(json_number(tj, "n_grip_top"), 10.0);
+}
+
+// Compression to 0.25 % strain (pre-peak) on 1 and 2 ranks.
+//  * alpha = 0: the dynamics is smooth; the runs differ only by the order
+//    of floating-point sums (measured 3e-12 of the peak stress), so 1e-8.
+//  * alpha = 0.7 (default): local damping applies -alpha |F| sign(v) per
+//    component, which is discontinuous at v = 0; round-off flips the sign
+//    for particles at rest and the runs drift apart (measured 1e-4 of the
+//    stress on this specimen).  Tolerance 2e-3 of the largest stress, and
+//    the same crack counts.
+TEST_F(LabTest, CompressionOnTwoRanksMatchesOneRank) {
+  for (const char *alpha : {"0", "0.7"}) {
+    const Vars vars = {{"rate", "5"}, {"maxstrain", "0.0025"}, {"alpha", alpha}};
+    const SceneRun one = lab("ucs", vars, 1);
+    const SceneRun two = lab("ucs", vars, 2);
+    const Curve a = read_curve(one.file("out/stress_strain.csv"));
+    const Curve b = read_curve(two.file("out/stress_strain.csv"));
+    ASSERT_EQ(a.stress.size(), b.stress.size());
+    ASSERT_GE(a.stress.size(), 10u);
+    double smax = 0.0, dmax = 0.0, lmax = 0.0, dlat = 0.0;
+    for (size_t i = 0; i < a.stress.size(); ++i) {
+      EXPECT_EQ(a.step[i], b.step[i]);
+      smax = std::max(smax, std::fabs(a.stress[i]));
+      dmax = std::max(dmax, std::fabs(a.stress[i] - b.stress[i]));
+      lmax = std::max(lmax, std::fabs(a.lateral[i]));
+      dlat = std::max(dlat, std::fabs(a.lateral[i] - b.lateral[i]));
+      EXPECT_EQ(a.tensile[i], b.tensile[i]) << "row " << i;
+      EXPECT_EQ(a.shear[i], b.shear[i]) << "row " << i;
+    }
+    const double tol = std::string(alpha) == "0" ? 1e-8 : 2e-3;
+    EXPECT_GT(smax, 1e6);
+    EXPECT_LE(dmax, tol * smax) << "alpha " << alpha;
+    EXPECT_LE(dlat, tol * lmax + 1e-12) << "alpha " << alpha;
+    std::printf("[ lab np ] alpha %s: max |stress(np2) - stress(np1)| = %.3g of max stress\n",
+                alpha, dmax / smax);
+  }
+}
+
+}  // namespace

@@ -253,8 +253,10 @@ def style_crack_display(disp, lut):
 
 
 def style_particle_display(disp, opacity=PARTICLE_OPACITY):
-    from paraview import simple as pvs
-    pvs.ColorBy(disp, None)
+    # Solid colour.  ColorBy(disp, None) raises "invalid association string
+    # 'NONE'" for LIGGGHTS's legacy files (field data, no active scalars), so
+    # the colour array is cleared directly.
+    disp.ColorArrayName = ["POINTS", ""]
     disp.AmbientColor = list(PARTICLE_COLOR)
     disp.DiffuseColor = list(PARTICLE_COLOR)
     disp.Opacity = opacity

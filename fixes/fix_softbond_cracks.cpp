@@ -99,7 +99,7 @@ BreakEvent unpack(const double *b) {
   e.radius_m = b[11];
   e.sigma_c_Pa = b[21];
   e.tau_c_Pa = b[22];
-  e.info = {b[12], b[13], b[14], b[15], b[16], b[17], b[18] != 0.0, b[19], b[20]};
+  e.info = {b[12], b[13], b[14], b[15], b[16], b[17], b[18] != 0.0, b[19], b[20], b[23] != 0.0};
   return e;
 }
 
@@ -133,7 +133,7 @@ bool event_order(const BreakEvent &a, const BreakEvent &b) {
 FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg) {
   vector_flag = 1;
-  size_vector = 6;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
@@ -154,7 +154,8 @@ FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
     if (!has_content)
       fprintf(csv_,
               "step,time_s,id1,id2,mode,x_m,y_m,z_m,nx,ny,nz,radius_m,fn_N,fs_N,mb_Nm,mt_Nm,"
-              "delta_n_m,theta_rad,softened,released_J,dissipated_J,sigma_c_Pa,tau_c_Pa\n");
+              "delta_n_m,theta_rad,softened,released_J,dissipated_J,sigma_c_Pa,tau_c_Pa,"
+              "both_criteria\n");
   }
   if (!vtk_prefix_.empty()) crack_series_ = new PvdSeries(vtk_prefix_);
   if (!bond_prefix_.empty()) bond_series_ = new PvdSeries(bond_prefix_);
@@ -273,9 +274,13 @@ void FixSoftbondCracks::collect() {
     events.back().time_s += time_offset_s_;
   }
   std::sort(events.begin(), events.end(), event_order);
-  for (const auto &e : events) (e.mode == 1 ? n_tensile_ : n_shear_) += 1.0;
-  MPI_Bcast(&n_tensile_, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&n_shear_, 1, MPI_DOUBLE, 0, world);
+  for (const auto &e : events) {
+    (e.mode == 1 ? n_tensile_ : n_shear_) += 1.0;
+    n_ties_ += e.info.both_criteria ? 1.0 : 0.0;
+  }
+  double counts[3] = {n_tensile_, n_shear_, n_ties_};
+  MPI_Bcast(counts, 3, MPI_DOUBLE, 0, world);
+  n_tensile_ = counts[0], n_shear_ = counts[1], n_ties_ = counts[2];
   if (comm->me != 0) return;
   write_csv(events);
   if (crack_series_) all_.insert(all_.end(), events.begin(), events.end());
@@ -287,10 +292,11 @@ void FixSoftbondCracks::write_csv(const std::vector<BreakEvent> &events) {
     fprintf(csv_, "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,",
             (long long)e.step, e.time_s, e.id1, e.id2, e.mode, e.position_m[0], e.position_m[1],
             e.position_m[2], e.normal[0], e.normal[1], e.normal[2], e.radius_m);
-    fprintf(csv_, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g\n",
+    fprintf(csv_, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g,%d\n",
             e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
             e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad, e.info.softened ? 1 : 0,
-            e.info.released_J, e.info.dissipated_J, e.sigma_c_Pa, e.tau_c_Pa);
+            e.info.released_J, e.info.dissipated_J, e.sigma_c_Pa, e.tau_c_Pa,
+            e.info.both_criteria ? 1 : 0);
   }
   fflush(csv_);
 }
@@ -392,7 +398,7 @@ double FixSoftbondCracks::compute_vector(int k) {
 
 void FixSoftbondCracks::write_restart(FILE *fp) {
   if (comm->me != 0) return;
-  const double list[4] = {n_tensile_, n_shear_, double(update->ntimestep), sim_time_s()};
+  const double list[5] = {n_tensile_, n_shear_, double(update->ntimestep), sim_time_s(), n_ties_};
   const int size = sizeof(list);
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(list, sizeof(list), 1, fp);
@@ -404,6 +410,7 @@ void FixSoftbondCracks::restart(char *buf) {
   n_shear_ = list[1];
   restart_step_ = list[2];
   restart_time_s_ = list[3];
+  n_ties_ = list[4];
 }
 
 }  // namespace softbond

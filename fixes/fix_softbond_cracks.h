@@ -13,7 +13,8 @@
 //               lines (cell arrays softened, damage) and P.pvd
 // One softbond/cracks fix per simulation.
 // Global vector (thermo: f_ID[k]): 1 intact bonds, 2 bonds in softening,
-// 3 tensile cracks, 4 shear cracks, 5 all cracks, 6 bonds installed.
+// 3 tensile cracks, 4 shear cracks, 5 all cracks, 6 bonds installed,
+// 7 tensile cracks that met Eq. 2 in the same step (ties, recorded as tensile).
 #ifndef SOFTBOND_FIX_SOFTBOND_CRACKS_H
 #define SOFTBOND_FIX_SOFTBOND_CRACKS_H
 
@@ -57,6 +58,7 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   int vtk_every_ = 0, bond_every_ = 0;
   std::vector<BreakEvent> all_;  // rank 0: every crack so far (for VTK)
   double n_tensile_ = 0, n_shear_ = 0;
+  double n_ties_ = 0;  // tensile cracks that also met Eq. 2 in the same step
   // LIGGGHTS does not restore the simulation time from a restart file; the
   // fix stores (step, time) and adds the difference to every later crack.
   double restart_step_ = -1, restart_time_s_ = 0, time_offset_s_ = 0;

@@ -42,6 +42,7 @@ struct BondBreakInfo {
   bool softened;           // the softening branch had been entered
   double released_J;       // elastic energy in normal, shear, bending and twist springs [J]
   double dissipated_J;     // softening work dissipated before the break [J]
+  bool both_criteria;      // Eq. 1 and Eq. 2 met in the same step (recorded as tensile)
 };
 
 struct BondForces {
@@ -93,18 +94,25 @@ inline void bond_moment_update(const BondConstants &c, BondHistory &h, const Bon
   bond_bend_increment(h.bend_moment_Nm, c.bend_Nm_per_rad, k.dtheta_rad, n);
 }
 
-// Ma & Huang Eq. 1 then Eq. 2 (optionally with the PFC Coulomb strength); ties are Tensile.
-template <bool ShearFailure, bool Coulomb>
-inline BondBreak bond_failure_mode(const BondConstants &c, const BondHistory &h, double delta_n_m,
-                                   double theta_rad, double normal_force_N, double delta_c_m) {
-  const bool tensile = tensile_failure(delta_n_m, theta_rad, c.radius_m, c.beta, delta_c_m);
-  if (!ShearFailure) return classify_failure(tensile, false);
+// Ma & Huang Eq. 2, optionally with the PFC Coulomb strength tau_c - sigma tan(phi).
+template <bool Coulomb>
+inline bool shear_criterion_met(const BondConstants &c, const BondHistory &h,
+                                double normal_force_N) {
   const double tau_Pa = shear_stress_Pa(norm3(h.shear_force_N), h.twist_moment_Nm, c.area_m2,
                                         c.radius_m, c.polar_m4, c.beta);
   const double strength_Pa =
       Coulomb ? shear_strength_Pa(h.tau_c_Pa, normal_force_N, c.area_m2, c.tan_phi, h.sigma_c_Pa)
               : h.tau_c_Pa;
-  return classify_failure(tensile, tau_Pa >= strength_Pa);
+  return tau_Pa >= strength_Pa;
+}
+
+// Ma & Huang Eq. 1 then Eq. 2; ties are Tensile (model-spec §5.3).
+template <bool ShearFailure, bool Coulomb>
+inline BondBreak bond_failure_mode(const BondConstants &c, const BondHistory &h, double delta_n_m,
+                                   double theta_rad, double normal_force_N, double delta_c_m) {
+  const bool tensile = tensile_failure(delta_n_m, theta_rad, c.radius_m, c.beta, delta_c_m);
+  if (tensile || !ShearFailure) return classify_failure(tensile, false);
+  return classify_failure(false, shear_criterion_met<Coulomb>(c, h, normal_force_N));
 }
 
 inline BondBreakInfo bond_break_info(const BondConstants &c, const BondHistory &h, double delta_n_m,
@@ -178,6 +186,8 @@ inline BondForces bond_step(const BondConstants &c, BondHistory &h, const BondKi
   }
   bond_zero_forces(out);  // a broken bond carries nothing from this step on (spec §5.4)
   out.info = bond_break_info(c, h, delta_n_m, theta_rad, force_N);
+  out.info.both_criteria = ShearFailure && out.broke == BondBreak::Tensile &&
+                           shear_criterion_met<Coulomb>(c, h, force_N);
   bond_break(h, out.broke);
   return out;
 }

@@ -389,12 +389,22 @@ TEST(BondLaw, UnbondedAndBrokenContactsReturnZeroForces) {
   EXPECT_EQ(h.state, softbond::kStateBrokenTensile);  // a broken bond never re-forms
 }
 
-TEST(BondLaw, SimultaneousTensileAndShearFailureIsRecordedTensile) {
+TEST(BondLaw, SimultaneousTensileAndShearFailureIsRecordedTensileAndFlaggedAsTie) {
   const auto c = make_constants(kChi);
   BondHistory h = make_bond();
   BondKinematics k = at_stretch(2.0 * delta_c_m(c));
   k.dshear_m[1] = shear_disp_for_stress_m(c, 10.0 * kTauC_Pa);
-  EXPECT_EQ(step(c, h, k).broke, BondBreak::Tensile);
+  const BondForces f = step(c, h, k);
+  EXPECT_EQ(f.broke, BondBreak::Tensile);
+  EXPECT_TRUE(f.info.both_criteria);
+}
+
+TEST(BondLaw, PureTensileBreakIsNotFlaggedAsTie) {
+  const auto c = make_constants(kChi);
+  BondHistory h = make_bond();
+  const BondForces f = step(c, h, at_stretch(2.0 * delta_c_m(c)));
+  EXPECT_EQ(f.broke, BondBreak::Tensile);
+  EXPECT_FALSE(f.info.both_criteria);
 }
 
 TEST(BondLaw, BreakReportsElasticEnergyOfAllFourSprings) {

@@ -11,6 +11,7 @@
 // The loading rate is raised (4 /s) to keep each run short; these are
 // machinery tests, not strength predictions (examples/lab/ENVELOPE.md).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -70,10 +71,13 @@ std::string work_dir(const std::string &name) {
   return d.string();
 }
 
-// make-sample once per test binary run; returns the sample directory.
+// make-sample once per test binary run; returns the sample directory.  ctest
+// runs each test in its own process, possibly in parallel, so the directory
+// is per process.
 std::string sample(const std::string &name, const std::string &args) {
   static std::vector<std::string> made;
-  const std::string dir = std::string(SOFTBOND_TEST_WORK_DIR) + "/LabTriaxial.samples/" + name;
+  const std::string dir = std::string(SOFTBOND_TEST_WORK_DIR) + "/LabTriaxial.samples-" +
+                          std::to_string(::getpid()) + "/" + name;
   for (const auto &m : made)
     if (m == dir) return dir;
   fs::remove_all(dir);

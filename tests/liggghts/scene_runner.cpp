@@ -15,6 +15,12 @@ namespace softbond_test {
 
 std::string softbond_executable() { return SOFTBOND_EXECUTABLE; }
 
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 static std::string test_dir_name() {
   const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scene";

@@ -45,6 +45,9 @@ std::vector<std::string> thermo_lines(const std::string &log_text);
 
 std::string softbond_executable();
 
+// A number as a -var value with all 17 significant digits.
+std::string num(double v);
+
 }  // namespace softbond_test
 
 #endif

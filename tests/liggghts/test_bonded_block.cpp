@@ -21,6 +21,7 @@
 
 using softbond_test::CsvTable;
 using softbond_test::read_csv;
+using softbond_test::num;
 using softbond_test::read_table;
 using softbond_test::read_text;
 using softbond_test::run_scene;
@@ -57,12 +58,6 @@ double printed_critical_step(const std::string &screen) {
   std::smatch m;
   const std::regex re("critical time step ([0-9.eE+-]+) s");
   return std::regex_search(screen, m, re) ? std::stod(m[1]) : -1.0;
-}
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 // A copy of the directory of `from` (scenes and block.data) for another run.

@@ -11,6 +11,7 @@
 #include "scene_runner.h"
 
 using softbond_test::read_csv;
+using softbond_test::num;
 using softbond_test::read_table;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
@@ -44,12 +45,6 @@ bool all_finite(const std::vector<std::vector<double>> &rows) {
     for (double v : r)
       if (!std::isfinite(v)) return false;
   return !rows.empty();
-}
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
 }
 
 // Pull speed [m/s] that reaches delta_c = sigma_c (1+chi)(R1+R2)/Eb in ~10^4 steps.

@@ -150,9 +150,7 @@ class BondGlue {
   void collect_bond(const PairFrame &f, const BondHistory &h) const;
   void add_point_energy(const LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point) const;
   bool owns_pair(const LIGGGHTS::ContactModels::SurfacesCloseData &d) const;
-  void add_timestep_stiffness(const LIGGGHTS::ContactModels::SurfacesCloseData &d,
-                              const PairFrame &f, const BondHistory &h, double kn_point,
-                              double ks_point);
+  void add_timestep_stiffness(const PairFrame &f, bool bonded, double kn_point, double ks_point);
 
   LAMMPS_NS::LAMMPS *lmp_;
   bool is_wall_;

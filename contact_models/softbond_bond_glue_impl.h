@@ -2,6 +2,8 @@
 #ifndef SOFTBOND_BOND_GLUE_IMPL_H
 #define SOFTBOND_BOND_GLUE_IMPL_H
 
+#include <cstddef>
+
 #include "domain.h"
 
 namespace softbond {
@@ -305,11 +307,10 @@ inline void BondGlue::record_break(const PairFrame &f, const BondForces &b,
   SoftbondRuntime::instance().breaks.push_back(e);
 }
 
-inline void BondGlue::add_timestep_stiffness(const SurfacesCloseData &d, const PairFrame &f,
-                                             const BondHistory &h, double kn_point,
+inline void BondGlue::add_timestep_stiffness(const PairFrame &f, bool bonded, double kn_point,
                                              double ks_point) {
   double kt = kn_point, kr1 = ks_point * f.r1_m * f.r1_m, kr2 = ks_point * f.r2_m * f.r2_m;
-  if (h.state == kStateBonded) {
+  if (bonded) {
     const BondConstants c = constants(f);
     kt += c.kn_N_per_m;
     const double kr = std::max(c.bend_Nm_per_rad, c.twist_Nm_per_rad);
@@ -319,34 +320,36 @@ inline void BondGlue::add_timestep_stiffness(const SurfacesCloseData &d, const P
   const int nlocal = lmp_->atom->nlocal;
   if (f.p1 < nlocal) dt_estimator_.add(f.p1, kt, kr1);
   if (f.p2 < nlocal) dt_estimator_.add(f.p2, kt, kr2);
-  (void)d;
 }
 
 inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_point,
                               ForceData &i_forces, ForceData &j_forces) {
   if (is_wall_ || !d.contact_history) return;
   double *slot = &d.contact_history[history_offset_];
-  BondHistory h;
-  std::memcpy(&h, slot, sizeof(BondHistory));
   SoftbondRuntime &rt = *rt_;
   if (rt.sum_energy && kn_point > 0.0 && owns_pair(d)) add_point_energy(d, kn_point);
-  if (h.state == kStateNone && !rt.install.pending) {
+  static_assert(offsetof(BondHistory, state) == 0, "state is the first history slot");
+  const double state = slot[0];
+  const bool install = state == kStateNone && rt.install.pending;
+  if (state != kStateBonded && !install) {
+    // Never bonded, or broken: a broken bond keeps its record (and so never
+    // re-forms) while the pair stays in range.
+    if (state != kStateNone && d.contact_flags) *d.contact_flags |= CONTACT_COHESION_MODEL;
     if (estimate_dt_ && kn_point > 0.0)
-      add_timestep_stiffness(d, pair_frame(d, false), h, kn_point, ks_point);
+      add_timestep_stiffness(pair_frame(d, false), false, kn_point, ks_point);
     return;
   }
   const bool update = d.computeflag && d.shearupdate;
   const PairFrame f = pair_frame(d, update);
-  if (h.state == kStateNone) {
+  BondHistory h;
+  if (install) {
     if (!try_install(h, f)) return;
     if (owns_pair(d)) ++rt.installed_last;
+  } else {
+    std::memcpy(&h, slot, sizeof(BondHistory));
   }
   if (d.contact_flags) *d.contact_flags |= CONTACT_COHESION_MODEL;
-  if (estimate_dt_) add_timestep_stiffness(d, f, h, kn_point, ks_point);
-  if (h.state != kStateBonded) {
-    std::memcpy(slot, &h, sizeof(BondHistory));
-    return;
-  }
+  if (estimate_dt_) add_timestep_stiffness(f, true, kn_point, ks_point);
   const BondConstants c = constants(f);
   const BondForces b = kernel_(c, h, f.k, rule_);
   std::memcpy(slot, &h, sizeof(BondHistory));

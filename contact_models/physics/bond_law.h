@@ -65,10 +65,13 @@ inline double bond_normal_update_N(const BondConstants &c, BondHistory &h, doubl
   const double f_max_N = bond_max_force_N(c, h);
   NormalState s{h.delta_max_m, h.plastic_m, h.softened != 0.0};
   const double force_N = normal_bond_force_N(delta_n_m, f_max_N, c.kn_N_per_m, chi, rule, s);
+  // Dissipation is a function of delta_max and zero on the elastic branch: update it only
+  // when delta_max grows past the peak (softened, or a brittle bond's zero force at delta_c).
+  if (s.delta_max_m > h.delta_max_m && (s.softened || force_N == 0.0))
+    h.dissipated_J = softening_dissipated_J(s.delta_max_m, f_max_N, c.kn_N_per_m, chi, rule);
   h.delta_max_m = s.delta_max_m;
   h.plastic_m = s.plastic_m;
   h.softened = s.softened ? 1.0 : 0.0;
-  h.dissipated_J = softening_dissipated_J(h.delta_max_m, f_max_N, c.kn_N_per_m, chi, rule);
   return force_N;
 }
 

@@ -489,3 +489,17 @@ std::vector<HardCase> hard_cases() {
 INSTANTIATE_TEST_SUITE_P(ExtremeParameters, BondLawHardCases, ::testing::ValuesIn(hard_cases()));
 
 }  // namespace
+
+TEST(BondLaw, BrittleBreakBooksTheWholeWorkOfSeparation) {
+  // chi = 0: the work 1/2 F_max delta_c is released at the break (booked as
+  // dissipated + released, whichever side the breaking step lands on).
+  const auto c = make_constants(0.0);
+  BondHistory h = make_bond();
+  BondForces f{};
+  for (int n = 1; n <= 2000 && f.broke == BondBreak::None; ++n)
+    f = step(c, h, at_stretch(n * 1e-3 * delta_c_m(c)));
+  ASSERT_EQ(f.broke, BondBreak::Tensile);
+  const double wb = 0.5 * c.kn_N_per_m * delta_c_m(c) * delta_c_m(c);  // 1/2 F_max delta_c
+  // The last step overshoots delta_c by at most 1e-3 delta_c.
+  EXPECT_NEAR(f.info.dissipated_J + f.info.released_J, wb, 2e-3 * wb);
+}

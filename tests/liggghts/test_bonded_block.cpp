@@ -3,6 +3,7 @@
 // step, exactly-once crack recording on 1 and 2 ranks and across a restart,
 // and the VTK crack series read back with VTK's own reader.
 #include <gtest/gtest.h>
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -20,8 +21,8 @@
 #include "scene_runner.h"
 
 using softbond_test::CsvTable;
-using softbond_test::read_csv;
 using softbond_test::num;
+using softbond_test::read_csv;
 using softbond_test::read_table;
 using softbond_test::read_text;
 using softbond_test::run_scene;
@@ -190,4 +191,34 @@ TEST(BondedBlock, CrackVtkSeriesReadsBackWithVtkReaderMatchingTheTable) {
     EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-12);  // unit
     EXPECT_NEAR(pd->GetArray("radius")->GetTuple1(k), 1e-3, 1e-15);  // lambda min(R1,R2)
   }
+}
+
+TEST(BondedBlock, BondNetworkVtkHoldsTheIntactBondsAsLinesWithDamage) {
+  const SceneRun run = block(
+      {{"mode", "pull"}, {"steps", "8000"}, {"every", "2000"}, {"bondopt", "bonds bonds 2000"}});
+  const auto rows = read_table(run.file("pull.txt"));  // step ftop fbot intact tensile shear
+  for (int step : {0, 4000, 8000}) {
+    double intact = -1;
+    for (const auto &r : rows)
+      if (r[0] == step) intact = r[3];
+    if (step == 0) {  // before loading all installed bonds are intact (pull.txt starts at 100)
+      std::smatch m;
+      ASSERT_TRUE(std::regex_search(run.screen, m, std::regex("installed ([0-9]+) bonds")));
+      intact = std::stod(m[1]);
+    }
+    ASSERT_GE(intact, 0) << step;
+    auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    reader->SetFileName(run.file("bonds_" + std::to_string(step) + ".vtp").c_str());
+    reader->Update();
+    vtkPolyData *poly = reader->GetOutput();
+    EXPECT_EQ(poly->GetNumberOfLines(), static_cast<vtkIdType>(intact)) << "step " << step;
+    vtkDataArray *damage = poly->GetCellData()->GetArray("damage");
+    ASSERT_NE(damage, nullptr);
+    ASSERT_NE(poly->GetCellData()->GetArray("softened"), nullptr);
+    for (vtkIdType k = 0; k < damage->GetNumberOfTuples(); ++k) {
+      EXPECT_GE(damage->GetTuple1(k), 0.0);
+      EXPECT_LT(damage->GetTuple1(k), 1.0);
+    }
+  }
+  EXPECT_NE(read_text(run.file("bonds.pvd")).find("bonds_8000.vtp"), std::string::npos);
 }

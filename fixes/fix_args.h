@@ -11,6 +11,19 @@
 
 namespace softbond {
 
+// Stops unless keyword arg[a] is followed by n values.
+inline void require_values(LAMMPS_NS::Error *error, const char *style, int a, int n, int narg,
+                           char **arg) {
+  if (a + n < narg) return;
+  std::ostringstream s;
+  s << style << ": keyword '" << arg[a] << "' needs ";
+  if (n == 1)
+    s << "a value";
+  else
+    s << n << " value(s)";
+  error->all(FLERR, s.str().c_str());
+}
+
 inline double parse_number(LAMMPS_NS::Error *error, const char *style, const char *keyword,
                            const char *text) {
   char *end = nullptr;

@@ -44,11 +44,7 @@ FixDampingLocal::FixDampingLocal(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
       s << kStyle << ": unknown keyword '" << key << "'; accepted keywords: alpha torque";
       error->all(FLERR, s.str().c_str());
     }
-    if (a + 1 >= narg) {
-      std::ostringstream s;
-      s << kStyle << ": keyword '" << key << "' needs a value";
-      error->all(FLERR, s.str().c_str());
-    }
+    require_values(error, kStyle, a, 1, narg, arg);
     const double v = parse_number(error, kStyle, arg[a], arg[a + 1]);
     check_coefficient(error, key.c_str(), v);
     (key == "alpha" ? alpha_ : alpha_r_) = v;

@@ -19,6 +19,7 @@
 #include "comm.h"
 #include "modify.h"
 #include "error.h"
+#include "fix_args.h"
 #include "update.h"
 
 namespace softbond {
@@ -176,13 +177,6 @@ FixSoftbondCracks::~FixSoftbondCracks() {
 }
 
 void FixSoftbondCracks::parse(int narg, char **arg) {
-  auto need = [&](int a, int n, const char *key) {
-    if (a + n >= narg) {
-      std::ostringstream s;
-      s << kStyle << ": keyword '" << key << "' needs " << n << " value(s)";
-      error->all(FLERR, s.str().c_str());
-    }
-  };
   auto every = [&](const char *key, const char *text) {
     char *end = nullptr;
     const long n = std::strtol(text, &end, 10);
@@ -196,11 +190,11 @@ void FixSoftbondCracks::parse(int narg, char **arg) {
   for (int a = 3; a < narg;) {
     const std::string key = arg[a];
     if (key == "file") {
-      need(a, 1, "file");
+      require_values(error, kStyle, a, 1, narg, arg);
       csv_path_ = arg[a + 1];
       a += 2;
     } else if (key == "append") {
-      need(a, 1, "append");
+      require_values(error, kStyle, a, 1, narg, arg);
       const std::string v = arg[a + 1];
       if (v != "yes" && v != "no") {
         std::ostringstream s;
@@ -210,7 +204,7 @@ void FixSoftbondCracks::parse(int narg, char **arg) {
       append_ = v == "yes";
       a += 2;
     } else if (key == "vtk" || key == "bonds") {
-      need(a, 2, key.c_str());
+      require_values(error, kStyle, a, 2, narg, arg);
       (key == "vtk" ? vtk_prefix_ : bond_prefix_) = arg[a + 1];
       (key == "vtk" ? vtk_every_ : bond_every_) = every(key.c_str(), arg[a + 2]);
       a += 3;

@@ -23,11 +23,7 @@ FixSoftbondInstall::FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **
   extscalar = 0;
   for (int a = 3; a < narg; a += 2) {
     const std::string key = arg[a];
-    if (a + 1 >= narg) {
-      std::ostringstream s;
-      s << kStyle << ": keyword '" << key << "' needs a value";
-      error->all(FLERR, s.str().c_str());
-    }
+    require_values(error, kStyle, a, 1, narg, arg);
     const double v = parse_number(error, kStyle, arg[a], arg[a + 1]);
     if (key == "gap") {
       if (!(v >= 0.0 && v <= 2.0 * SoftbondRuntime::kMaxGapFactor))

@@ -76,11 +76,7 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
   bool have_pressure = false;
   for (int a = 3; a < narg; a += 2) {
     const std::string key = arg[a];
-    if (a + 1 >= narg) {
-      std::ostringstream s;
-      s << kStyle << ": keyword '" << key << "' needs a value";
-      error->all(FLERR, s.str().c_str());
-    }
+    require_values(error, kStyle, a, 1, narg, arg);
     const char *val = arg[a + 1];
     if (key == "pressure") {
       bound("pressure", val, pressure_, false);
@@ -91,9 +87,12 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
       }
       have_pressure = true;
     } else if (key == "axis") {
-      if (std::strcmp(val, "x") == 0) axis_ = 0;
-      else if (std::strcmp(val, "y") == 0) axis_ = 1;
-      else if (std::strcmp(val, "z") == 0) axis_ = 2;
+      if (std::strcmp(val, "x") == 0)
+        axis_ = 0;
+      else if (std::strcmp(val, "y") == 0)
+        axis_ = 1;
+      else if (std::strcmp(val, "z") == 0)
+        axis_ = 2;
       else {
         std::ostringstream s;
         s << kStyle << ": axis = " << val << " is invalid; accepted values x y z";
@@ -105,7 +104,8 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
       if (std::strcmp(val, "auto") == 0) {
         auto_center_ = true;
       } else {
-        if (a + 2 >= narg) error->all(FLERR, "fix softbond/membrane: keyword 'center' needs two values or auto");
+        if (a + 2 >= narg)
+          error->all(FLERR, "fix softbond/membrane: keyword 'center' needs two values or auto");
         auto_center_ = false;
         c1_ = parse_number(error, kStyle, "center", val);
         c2_ = parse_number(error, kStyle, "center", arg[a + 2]);
@@ -120,9 +120,12 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
     } else if (key == "every") {
       every_ = parse_count(error, "every", val, 1, 1000000);
     } else if (key == "ends") {
-      if (std::strcmp(val, "yes") == 0) ends_ = true;
-      else if (std::strcmp(val, "no") == 0) ends_ = false;
-      else error->all(FLERR, "fix softbond/membrane: ends expects yes or no");
+      if (std::strcmp(val, "yes") == 0)
+        ends_ = true;
+      else if (std::strcmp(val, "no") == 0)
+        ends_ = false;
+      else
+        error->all(FLERR, "fix softbond/membrane: ends expects yes or no");
     } else if (key == "lo") {
       bound("lo", val, lo_, true);
     } else if (key == "hi") {
@@ -137,8 +140,10 @@ void FixSoftbondMembrane::parse(int narg, char **arg) {
       error->all(FLERR, s.str().c_str());
     }
   }
-  if (!have_pressure) error->all(FLERR, "fix softbond/membrane: keyword 'pressure' is required [Pa]");
-  if (!atom->radius_flag) error->all(FLERR, "fix softbond/membrane requires atom_style granular (radius)");
+  if (!have_pressure)
+    error->all(FLERR, "fix softbond/membrane: keyword 'pressure' is required [Pa]");
+  if (!atom->radius_flag)
+    error->all(FLERR, "fix softbond/membrane requires atom_style granular (radius)");
 }
 
 int FixSoftbondMembrane::setmask() { return LAMMPS_NS::FixConst::POST_FORCE; }
@@ -153,7 +158,8 @@ void FixSoftbondMembrane::init() {
       error->all(FLERR, s.str().c_str());
     }
   }
-  if (atom->map_style == 0) error->all(FLERR, "fix softbond/membrane requires atom_modify map array or hash");
+  if (atom->map_style == 0)
+    error->all(FLERR, "fix softbond/membrane requires atom_modify map array or hash");
   last_update_ = -1;
 }
 
@@ -336,9 +342,11 @@ void FixSoftbondMembrane::update_loads() {
       if (!near_top && !near_bot) continue;
       const double p1 = x[i][a1_] - c1_, p2 = x[i][a2_] - c2_;
       const int u0 = std::max(0, static_cast<int>(std::ceil((p1 - R - origin) / hgrid - 0.5)));
-      const int u1 = std::min(ng - 1, static_cast<int>(std::floor((p1 + R - origin) / hgrid - 0.5)));
+      const int u1 =
+          std::min(ng - 1, static_cast<int>(std::floor((p1 + R - origin) / hgrid - 0.5)));
       const int v0 = std::max(0, static_cast<int>(std::ceil((p2 - R - origin) / hgrid - 0.5)));
-      const int v1 = std::min(ng - 1, static_cast<int>(std::floor((p2 + R - origin) / hgrid - 0.5)));
+      const int v1 =
+          std::min(ng - 1, static_cast<int>(std::floor((p2 + R - origin) / hgrid - 0.5)));
       for (int u = u0; u <= u1; u++)
         for (int v = v0; v <= v1; v++) {
           const double d1 = origin + (u + 0.5) * hgrid - p1, d2 = origin + (v + 0.5) * hgrid - p2;

@@ -16,10 +16,8 @@ inline double bond_twist_update_Nm(double twist_moment_Nm, double twist_Nm_per_r
 // Bending increment on the (already rotated) in-plane bending moment on particle 2 [N m].
 inline void bond_bend_increment(double bend_moment_Nm[3], double bend_Nm_per_rad,
                                 const double dtheta_rad[3], const double n[3]) {
-  double dtheta_b_rad[3];
-  copy3(dtheta_rad, dtheta_b_rad);
-  project_out3(n, dtheta_b_rad);
-  axpy3(-bend_Nm_per_rad, dtheta_b_rad, bend_moment_Nm);
+  add_in_plane_spring_increment(bend_moment_Nm, bend_Nm_per_rad, dtheta_rad,
+                                n);  // -knbar I dtheta_b
 }
 
 // |theta_bar| = |Mb| / (knbar I) [rad] (spec section 5.1 CHOICE): bending stays elastic, so this

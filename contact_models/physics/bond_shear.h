@@ -10,10 +10,7 @@ namespace softbond {
 // so Fb_s stays in the plane even if the caller passes a full relative displacement.
 inline void bond_shear_increment(double shear_force_N[3], double ks_N_per_m,
                                  const double dshear_m[3], const double n[3]) {
-  double ds_m[3];
-  copy3(dshear_m, ds_m);
-  project_out3(n, ds_m);
-  axpy3(-ks_N_per_m, ds_m, shear_force_N);
+  add_in_plane_spring_increment(shear_force_N, ks_N_per_m, dshear_m, n);
 }
 
 }  // namespace softbond

@@ -44,4 +44,14 @@ inline void axpy3(double s, const double a[3], double out[3]) {
 // Removes the component of v along the unit vector n: v <- v - (v.n) n.
 inline void project_out3(const double n[3], double v[3]) { axpy3(-dot3(v, n), n, v); }
 
+// An in-plane spring's update: v <- v - k (d - (d.n) n), the increment d projected onto the
+// plane of unit normal n first, so v stays in the plane.
+inline void add_in_plane_spring_increment(double v[3], double stiffness, const double d[3],
+                                          const double n[3]) {
+  double d_in_plane[3];
+  copy3(d, d_in_plane);
+  project_out3(n, d_in_plane);
+  axpy3(-stiffness, d_in_plane, v);
+}
+
 }  // namespace softbond

@@ -175,12 +175,17 @@ def make_crack_glyph(source, resolution=24, arrays=None):
         g.OrientationArray = ["POINTS", "normal"]
     else:
         g.OrientationArray = ["POINTS", "No orientation array"]
-    if "radius" in arrays:
-        g.ScaleArray = ["POINTS", "radius"]
-        g.ScaleFactor = 1.0
-    else:
-        g.ScaleArray = ["POINTS", "No scale array"]
+    _scale_by_radius(g, arrays)
     return g
+
+
+def _scale_by_radius(glyph, arrays):
+    """Scale a glyph by the ``radius`` point array when the source has one."""
+    if "radius" in arrays:
+        glyph.ScaleArray = ["POINTS", "radius"]
+        glyph.ScaleFactor = 1.0
+    else:
+        glyph.ScaleArray = ["POINTS", "No scale array"]
 
 
 def make_particle_glyph(source, arrays=None, resolution=12):
@@ -195,11 +200,7 @@ def make_particle_glyph(source, arrays=None, resolution=12):
     g.GlyphType.Radius = 1.0
     g.GlyphType.ThetaResolution = resolution
     g.GlyphType.PhiResolution = max(4, resolution // 2 + 2)
-    if "radius" in arrays:
-        g.ScaleArray = ["POINTS", "radius"]
-        g.ScaleFactor = 1.0
-    else:
-        g.ScaleArray = ["POINTS", "No scale array"]
+    _scale_by_radius(g, arrays)
     return g
 
 

@@ -1,0 +1,107 @@
+"""Summary of examples/scale/run: summarize.py OUT  (prints SCALE, EFFICIENCY, MEMORY lines).
+
+Reads OUT/<part>/result.txt of the parts that finished; a part that did not
+finish is reported as missing.  Definitions (all times are LIGGGHTS loop times,
+the sum of the "Loop time" lines of the run, so set-up and bonding are excluded;
+wall_s is the whole process):
+  steps_per_s          steps / loop_s
+  ns_per_bond_step     1e9 loop_s / (steps bonds)
+  bytes_per_particle   sum over ranks of VmHWM / particles (gross: includes the
+                       executable, MPI and LIGGGHTS's fixed buffers)
+  marginal bytes       (VmHWM of the 100k cylinder - VmHWM of the 12.5k one),
+                       both on 1 rank, / (difference of particles or bonds)
+  strong efficiency    T(1 rank) / (2 T(2 ranks)), T = loop time of the same
+                       2000 relaxation steps (bonded, no walls)
+  weak efficiency      c(12.5k, 1 rank) / c(100k, 2 ranks),
+                       c = loop_s x ranks / (steps x particles)
+"""
+
+import os
+import sys
+
+
+def load(out, part):
+    path = os.path.join(out, part, "result.txt")
+    if not os.path.exists(path):
+        return None
+    r = {}
+    with open(path) as f:
+        for line in f:
+            key, _, value = line.strip().partition(" ")
+            r[key] = value
+    loop, steps = r["loop_s_steps"].split()
+    r["loop_s"], r["steps"] = float(loop), int(steps)
+    r["np"], r["particles"], r["bonds"] = int(r["np"]), int(r["particles"]), int(r["bonds"])
+    r["vmhwm"] = [int(v) * 1024 for v in r["vmhwm_kb"].split()]
+    r["relax"] = float(r["relax_loop_s"]) if r.get("relax_loop_s") else float("nan")
+    done = {}
+    words = r.get("done", "").split()
+    for k in ("reason", "step", "peak_pa", "peak_strain"):
+        done[k] = words[words.index(k) + 1] if k in words else "-"
+    r["lab"] = done
+    return r
+
+
+def scale_line(part, r):
+    mem = sum(r["vmhwm"])
+    return ("SCALE part=%s np=%d particles=%d bonds=%d rate_per_s=%s timestep_s=%s steps=%d wall_s=%s loop_s=%.1f "
+            "steps_per_s=%.2f ns_per_bond_step=%.1f ns_per_particle_step=%.1f peak_mpa=%s peak_strain=%s stop=%s "
+            "vmhwm_mb_per_rank=%s bytes_per_particle=%.0f bytes_per_bond=%.0f load_start=%s load_end=%s"
+            % (part, r["np"], r["particles"], r["bonds"], r["rate_per_s"], r["timestep_s"], r["steps"], r["wall_s"],
+               r["loop_s"], r["steps"] / r["loop_s"], 1e9 * r["loop_s"] / (r["steps"] * r["bonds"]),
+               1e9 * r["loop_s"] / (r["steps"] * r["particles"]),
+               "%.2f" % (float(r["lab"]["peak_pa"]) / 1e6) if r["lab"]["peak_pa"] != "-" else "-",
+               r["lab"]["peak_strain"], r["lab"]["reason"], ",".join("%.1f" % (m / 2**20) for m in r["vmhwm"]),
+               mem / r["particles"], mem / r["bonds"], r["load_start"].replace(" ", ","),
+               r["load_end"].replace(" ", ",")))
+
+
+def bench5k(out):
+    path = os.path.join(out, "bench5k", "result.txt")
+    if not os.path.exists(path):
+        return None
+    loop = {}
+    with open(path) as f:
+        for line in f:
+            if line.startswith("BENCH "):
+                kv = dict(w.split("=", 1) for w in line.split()[1:])
+                if kv["name"] == "softbond-full":
+                    loop[int(kv["np"])] = float(kv["loop_s"])
+    return loop
+
+
+def main():
+    out = sys.argv[1]
+    parts = ("ucs100k-np2", "ucs12k-np1", "relax100k-np1", "relax12k-np2")
+    res = {p: load(out, p) for p in parts}
+    for p in parts:
+        print(scale_line(p, res[p]) if res[p] else "SCALE part=%s missing (not run or not finished)" % p)
+    for case, one, two in (("100k", "relax100k-np1", "ucs100k-np2"), ("12k", "ucs12k-np1", "relax12k-np2")):
+        if res[one] and res[two]:
+            t1, t2 = res[one]["relax"], res[two]["relax"]
+            print("EFFICIENCY case=%s kind=strong np1_relax_loop_s=%.2f np2_relax_loop_s=%.2f speedup=%.3f "
+                  "efficiency_pct=%.1f" % (case, t1, t2, t1 / t2, 100 * t1 / (2 * t2)))
+        else:
+            print("EFFICIENCY case=%s kind=strong missing" % case)
+    b = bench5k(out)
+    if b and 1 in b and 2 in b:
+        print("EFFICIENCY case=5k-benchmark kind=strong np1_loop_s=%.3f np2_loop_s=%.3f speedup=%.3f efficiency_pct=%.1f"
+              % (b[1], b[2], b[1] / b[2], 100 * b[1] / (2 * b[2])))
+    else:
+        print("EFFICIENCY case=5k-benchmark kind=strong missing")
+    small, big = res["ucs12k-np1"], res["ucs100k-np2"]
+    if small and big:
+        c = [r["loop_s"] * r["np"] / (r["steps"] * r["particles"]) for r in (small, big)]
+        print("EFFICIENCY case=12k-np1_to_100k-np2 kind=weak ns_per_particle_step_x_ranks=%.1f,%.1f efficiency_pct=%.1f"
+              % (1e9 * c[0], 1e9 * c[1], 100 * c[0] / c[1]))
+    one = res["relax100k-np1"]
+    if small and one:
+        dm = one["vmhwm"][0] - small["vmhwm"][0]
+        print("MEMORY marginal_bytes_per_particle=%.0f marginal_bytes_per_bond=%.0f (1 rank: %d -> %d particles)"
+              % (dm / (one["particles"] - small["particles"]), dm / (one["bonds"] - small["bonds"]),
+                 small["particles"], one["particles"]))
+    else:
+        print("MEMORY marginal missing")
+
+
+main()

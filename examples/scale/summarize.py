@@ -42,6 +42,35 @@ def load(out, part):
     return r
 
 
+def partial_line(out, part):
+    """Progress of a part that has not finished: its log and stress_strain.csv so far."""
+    log = os.path.join(out, part, "ucs", "log.lammps")
+    if not os.path.exists(log):
+        return "SCALE part=%s missing (not run)" % part
+    loop, steps = 0.0, 0
+    with open(log) as f:
+        for line in f:
+            if line.startswith("Loop time of"):
+                w = line.split()
+                loop, steps = loop + float(w[3]), steps + int(w[8])
+    rows = []
+    csv = os.path.join(out, part, "ucs", "stress_strain.csv")
+    if os.path.exists(csv):
+        with open(csv) as f:
+            rows = [line.split(",") for line in f if line[0].isdigit()]
+    last = rows[-1] if rows else ["-"] * 4
+    peak = max(rows, key=lambda r: float(r[3])) if rows else ["-"] * 4
+    hwm = []
+    for name in sorted(os.listdir(os.path.join(out, part))):
+        if name.startswith("vmhwm."):
+            hwm.append(open(os.path.join(out, part, name)).read().strip())
+    return ("SCALE-PARTIAL part=%s steps_so_far=%d loop_s_so_far=%.1f steps_per_s=%s last_step=%s last_strain=%s "
+            "last_stress_mpa=%s peak_so_far_mpa=%s peak_so_far_strain=%s (not finished)"
+            % (part, steps, loop, "%.2f" % (steps / loop) if loop > 0 else "-", last[0], last[2],
+               "%.2f" % (float(last[3]) / 1e6) if rows else "-", "%.2f" % (float(peak[3]) / 1e6) if rows else "-",
+               peak[2]))
+
+
 def scale_line(part, r):
     mem = sum(r["vmhwm"])
     return ("SCALE part=%s np=%d particles=%d bonds=%d rate_per_s=%s timestep_s=%s steps=%d wall_s=%s loop_s=%.1f "
@@ -75,7 +104,7 @@ def main():
     parts = ("ucs100k-np2", "ucs12k-np1", "relax100k-np1", "relax12k-np2")
     res = {p: load(out, p) for p in parts}
     for p in parts:
-        print(scale_line(p, res[p]) if res[p] else "SCALE part=%s missing (not run or not finished)" % p)
+        print(scale_line(p, res[p]) if res[p] else partial_line(out, p))
     for case, one, two in (("100k", "relax100k-np1", "ucs100k-np2"), ("12k", "ucs12k-np1", "relax12k-np2")):
         if res[one] and res[two]:
             t1, t2 = res[one]["relax"], res[two]["relax"]

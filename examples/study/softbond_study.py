@@ -224,13 +224,13 @@ class Job:
         self.identity = {"test": test, "sample": sample.spec, "vars": self.vars, "np": self.np}
         self.key = "%s-%s" % (test, digest(self.identity))
 
-    def command(self, exe, sample_dir, run_dir):
+    def command(self, exe, sample_dir, run_dir, lab=LAB):
         info = sample_info(sample_dir)
         d0 = info["diameter_m"]
         cmd = []
         if self.np > 1:
             cmd += ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(self.np)]
-        cmd += [exe, "-in", os.path.join(LAB, "in.%s" % self.test), "-var", "labdir", LAB,
+        cmd += [exe, "-in", os.path.join(lab, "in.%s" % self.test), "-var", "labdir", lab,
                 "-var", "sampledir", sample_dir, "-var", "outdir", run_dir,
                 "-var", "D0", repr(d0), "-var", "np", str(self.np)]
         for name, value in sorted(self.vars.items()):
@@ -265,7 +265,27 @@ def tail(path, n=800):
         return ""
 
 
-def execute(job, exe, cache, study_dir, log):
+def lab_snapshot(study_dir):
+    """A frozen copy of examples/lab for this study (named by its content hash):
+    LIGGGHTS reads its input files while it runs, so editing a scene must never
+    reach a running test."""
+    files = sorted(f for f in os.listdir(LAB) if os.path.isfile(os.path.join(LAB, f)))
+    h = hashlib.sha1()
+    for name in files:
+        with open(os.path.join(LAB, name), "rb") as f:
+            h.update(name.encode() + b"\0" + f.read())
+    dest = os.path.join(study_dir, "lab-" + h.hexdigest()[:10])
+    if not os.path.isdir(dest):
+        tmp = dest + ".partial"
+        shutil.rmtree(tmp, ignore_errors=True)
+        os.makedirs(tmp)
+        for name in files:
+            shutil.copy2(os.path.join(LAB, name), tmp)
+        os.replace(tmp, dest)
+    return dest
+
+
+def execute(job, exe, cache, study_dir, log, lab=LAB):
     """Runs one job (sample, scene, analyze-run); returns its result document."""
     sample_dir = cache.ensure(job.sample, log)
     run_dir = os.path.join(study_dir, "runs", job.key)
@@ -274,12 +294,12 @@ def execute(job, exe, cache, study_dir, log):
     write_json_atomic(os.path.join(run_dir, "job.json"),
                       {"identity": job.identity, "point": job.point, "label": job.label})
     load0 = load_average()
-    rc, wall, cpu, rss = run_measured(job.command(exe, sample_dir, run_dir),
+    rc, wall, cpu, rss = run_measured(job.command(exe, sample_dir, run_dir, lab),
                                       os.path.join(run_dir, "run.stdout"))
     result = {"key": job.key, "test": job.test, "point": job.point, "label": job.label,
               "identity": job.identity, "sample_dir": sample_dir,
               "sample": sample_info(sample_dir), "wall_s": wall, "cpu_s": cpu,
-              "peak_rss_kb": rss, "exit_code": rc, "exe": exe,
+              "peak_rss_kb": rss, "exit_code": rc, "exe": exe, "lab": lab,
               "commit": os.environ.get("SOFTBOND_COMMIT") or git_commit(),
               "load_start": load0, "load_end": load_average(),
               "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
@@ -318,6 +338,7 @@ class Study:
         self.stream = stream
         self.lock = threading.Lock()
         os.makedirs(os.path.join(self.dir, "runs"), exist_ok=True)
+        self.lab = lab_snapshot(self.dir)
 
     def log(self, msg):
         with self.lock:
@@ -342,7 +363,7 @@ class Study:
 
         def work(job):
             try:
-                res = execute(job, self.exe, self.cache, self.dir, self.log)
+                res = execute(job, self.exe, self.cache, self.dir, self.log, self.lab)
             except StudyError as e:
                 res = {"key": job.key, "test": job.test, "point": job.point,
                        "label": job.label, "error": str(e)}

@@ -1,0 +1,28 @@
+"""Shared helpers of the study-driver tests: run a driver, read its results.csv."""
+
+import csv
+import os
+import subprocess
+import tempfile
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def run_driver(path, args, timeout=900):
+    """Runs examples/<path> with args; returns (exit code, stdout + stderr)."""
+    proc = subprocess.run([os.path.join(REPO, path)] + args, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
+    return proc.returncode, proc.stdout
+
+
+def read_rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def num(row, key):
+    return float(row[key]) if row.get(key) not in (None, "") else None
+
+
+def temp_dir(prefix):
+    return tempfile.mkdtemp(prefix=prefix)

@@ -189,9 +189,13 @@ class SampleCache:
             cmd = [MAKE_SAMPLE] + sample.make_args() + ["--out", tmp, "--exe", self.exe]
             proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                   universal_newlines=True)
-            if proc.returncode not in (0, 3):   # 3: not converged (a warning)
+            made = os.path.isfile(os.path.join(tmp, "sample.json"))
+            if proc.returncode not in (0, 3, 4) or not made:
                 raise StudyError("genesis of %s failed (exit %d): %s"
                                  % (sample.name(), proc.returncode, proc.stdout[-600:]))
+            if proc.returncode:   # 3: not converged, 4: residual stress or broken bonds
+                log("sample %s made with a warning (make-sample exit %d): %s"
+                    % (sample.name(), proc.returncode, proc.stdout.strip().splitlines()[-1]))
             with open(os.path.join(tmp, "spec.json"), "w") as f:
                 json.dump(sample.spec, f, indent=2, sort_keys=True)
             os.replace(tmp, path)

@@ -358,7 +358,10 @@ class Study:
     def run(self, jobs, describe=None):
         """Runs every job without a result; returns {key: result} for all jobs."""
         describe = describe or (lambda job, res: job.label)
-        unique = list({j.key: j for j in jobs}.values())
+        first = {}
+        for j in jobs:   # a test shared by several points runs once, under its first label
+            first.setdefault(j.key, j)
+        unique = list(first.values())
         todo = [j for j in unique if self.result(j) is None]
         total, done0 = len(unique), len(unique) - len(todo)
         self.log("%d tests, %d already done, %d to run on %d workers (%s)"

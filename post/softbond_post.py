@@ -26,13 +26,28 @@ CRACK_COLUMNS = ("step", "time_s", "id1", "id2", "mode", "x_m", "y_m", "z_m",
                  "delta_n_m", "theta_rad", "softened", "released_J",
                  "dissipated_J")
 
+DEVIATOR = "stress_deviatoric_pa"
+LOAD = "load_n"
+BENDING_SHARE = "bending_share"
+
+KNOWN_TESTS = ("ucs", "uts", "triaxial", "extension", "brazilian")
+
+# Kept for the drivers and the lab tests: triaxial and extension runs still
+# carry ucs_mpa (peak of stress_axial_pa), Brazilian runs uts_mpa (= bts_mpa).
 STRENGTH_KEY = {"ucs": "ucs_mpa", "triaxial": "ucs_mpa",
                 "extension": "ucs_mpa", "uts": "uts_mpa",
                 "brazilian": "uts_mpa"}
 
+# Fraction of rows with negative stress above which a curve is suspicious.
+NEGATIVE_ROWS_WARNING = 0.5
+
 AXIAL_EXTENSION_POSITIVE_TESTS = ("uts", "extension")
 
 ANGLE_DECIMALS = 9
+
+
+class RunError(Exception):
+    """A run directory the tools cannot read; the message is one line."""
 
 
 @dataclass
@@ -113,20 +128,70 @@ def empty_cracks():
     return {name: np.zeros(0) for name in CRACK_COLUMNS}
 
 
-def load_run(run_dir):
-    """Load test.json, stress_strain.csv and (if present) cracks.csv."""
-    with open(os.path.join(run_dir, "test.json")) as handle:
-        test = json.load(handle)
-    curve = read_columns(os.path.join(run_dir, "stress_strain.csv"))
+def read_test_json(run_dir):
+    path = os.path.join(run_dir, "test.json")
+    try:
+        with open(path) as handle:
+            test = json.load(handle)
+    except FileNotFoundError:
+        raise RunError(f"{run_dir}: no test.json (is this a run directory?)")
+    except json.JSONDecodeError as error:
+        raise RunError(f"{path}: not valid JSON ({error.msg}, line "
+                       f"{error.lineno})")
+    if not isinstance(test, dict):
+        raise RunError(f"{path}: not a JSON object")
+    return test
+
+
+def check_test_name(test, run_dir):
+    name = test.get("test")
+    if name not in KNOWN_TESTS:
+        raise RunError(f"{run_dir}/test.json: unknown test {name!r}; known "
+                       f"tests: {', '.join(KNOWN_TESTS)}")
+
+
+def read_curve(run_dir):
+    path = os.path.join(run_dir, "stress_strain.csv")
+    if not os.path.isfile(path):
+        raise RunError(f"{run_dir}: no stress_strain.csv")
+    try:
+        curve = read_columns(path)
+    except ValueError as error:
+        raise RunError(str(error))
     for name in (STEP, STRAIN, STRESS):
         if name not in curve:
-            raise ValueError(f"{run_dir}: stress_strain.csv lacks '{name}'")
-    crack_path = os.path.join(run_dir, "cracks.csv")
-    cracks = read_columns(crack_path) if os.path.exists(crack_path) \
-        else empty_cracks()
+            raise RunError(f"{path}: no column '{name}'")
+    if len(curve[STEP]) == 0:
+        raise RunError(f"{path}: header but no data rows")
+    if not np.any(np.isfinite(curve[STRESS])):
+        raise RunError(f"{path}: '{STRESS}' has no finite value")
+    return curve
+
+
+def read_cracks(run_dir):
+    path = os.path.join(run_dir, "cracks.csv")
+    if not os.path.exists(path) or os.path.getsize(path) == 0:
+        return empty_cracks()
+    try:
+        cracks = read_columns(path)
+    except ValueError as error:
+        raise RunError(str(error))
     for name in ("step", "mode", "nx", "ny", "nz"):
         cracks.setdefault(name, np.zeros(0))
-    return Run(run_dir, test, curve, cracks)
+    return cracks
+
+
+def load_run(run_dir):
+    """Load test.json, stress_strain.csv and (if present) cracks.csv.
+
+    Raises RunError with a one-line message on a directory that is not a
+    run, an unknown test name, or an unreadable or empty file.
+    """
+    if not os.path.isdir(run_dir):
+        raise RunError(f"{run_dir}: not a directory")
+    test = read_test_json(run_dir)
+    check_test_name(test, run_dir)
+    return Run(run_dir, test, read_curve(run_dir), read_cracks(run_dir))
 
 
 def peak(curve):
@@ -312,25 +377,214 @@ def scaled(value, factor):
     return None if value is None else value * factor
 
 
+def fitted_line(x, y):
+    """(slope, intercept) of the least-squares line; NaNs below 2 points."""
+    if len(x) < 2 or np.ptp(x) == 0:
+        return math.nan, math.nan
+    slope, intercept = np.polyfit(x, y, 1)
+    return float(slope), float(intercept)
+
+
+def with_stress(curve, stress):
+    """A copy of curve whose stress column is stress."""
+    out = dict(curve)
+    out[STRESS] = np.asarray(stress, dtype=float)
+    return out
+
+
+def confining_pa(run):
+    """sigma3 of a triaxial run (sigma1 of an extension run), Pa, or None:
+    test.json's confining_pa, else the mean of stress_lateral_pa."""
+    value = run.test.get("confining_pa")
+    if value is None and "stress_lateral_pa" in run.curve:
+        value = float(np.nanmean(run.curve["stress_lateral_pa"]))
+    return finite_or_none(value)
+
+
+def brazilian_stress(run):
+    """sigma_t = 2 P / (pi D t) from load_n, D and t of test.json; the
+    stress_axial_pa column (already sigma_t) when one of them is missing."""
+    diameter = run.test.get("diameter_m")
+    thickness = run.test.get("thickness_m")
+    if LOAD not in run.curve or not diameter or not thickness:
+        return run.curve[STRESS]
+    return 2.0 * run.curve[LOAD] / (math.pi * diameter * thickness)
+
+
+def statistic_curve(run):
+    """The curve whose peak and 80 % point the statistics use."""
+    if run.test.get("test") == "brazilian":
+        return with_stress(run.curve, brazilian_stress(run))
+    return run.curve
+
+
+def deviator_curve(run):
+    """Curve of the deviator q = sigma1 - sigma3 of a triaxial run."""
+    if DEVIATOR in run.curve:
+        return with_stress(run.curve, run.curve[DEVIATOR])
+    return with_stress(run.curve, run.curve[STRESS] - (confining_pa(run) or 0))
+
+
+def rise_curve(curve):
+    """Curve of the stress change from the first row (extension runs start
+    at -sigma1 and rise to their peak)."""
+    return with_stress(curve, curve[STRESS] - curve[STRESS][0])
+
+
+def seating_strain(curve, low=0.2, high=0.5):
+    """Strain where the line fitted over low-high of the peak reaches zero
+    stress: the strain taken up by seating before the linear part."""
+    window = pre_peak_window(curve, low, high)
+    slope, intercept = fitted_line(curve[STRAIN][window],
+                                   curve[STRESS][window])
+    return -intercept / slope if slope else math.nan
+
+
+def lateral_at_strain(curve, strain):
+    """Lateral strain interpolated at an axial strain before the peak."""
+    _, _, peak_index = peak(curve)
+    axial = curve[STRAIN][:peak_index + 1]
+    return float(np.interp(strain, axial, curve[LATERAL][:peak_index + 1]))
+
+
+def seating_corrected_elastic(curve, test):
+    """(E, E fit, nu, nu fit, seating strain) of a curve with a seating toe.
+
+    E is the secant at 50 % of the peak measured from the corrected origin
+    (the seating strain eps0, zero stress); nu = sign * (lateral at 50 % -
+    lateral at eps0) / (strain at 50 % - eps0). The fits are those of
+    young_fit and poisson_fit.
+    """
+    eps0 = seating_strain(curve)
+    half = pre_peak_point(curve, 0.5)
+    span = half.strain - eps0
+    young = half.stress / span if span > 0 else math.nan
+    nu = nu_fit = None
+    if has_lateral(curve) and span > 0:
+        lateral = column_at(curve, LATERAL, half.index, half.fraction)
+        nu = poisson_sign(test) * (lateral - lateral_at_strain(curve, eps0)) \
+            / span
+        nu_fit = poisson_fit(curve, test)
+    return young, young_fit(curve), nu, nu_fit, eps0
+
+
+def elastic_keys(young, fit, nu, nu_fit):
+    return {"young_gpa": scaled(young, 1e-9),
+            "young_fit_gpa": scaled(fit, 1e-9),
+            "poisson": finite_or_none(nu),
+            "poisson_fit": finite_or_none(nu_fit)}
+
+
+def uniaxial_keys(run, peak_stress):
+    secant, fit = young_modulus(run.curve)
+    nu_secant, nu_fit = poisson(run.curve, run.test)
+    keys = {STRENGTH_KEY[run.test["test"]]: peak_stress / 1e6}
+    keys.update(elastic_keys(secant, fit, nu_secant, nu_fit))
+    return keys
+
+
+def brazilian_keys(run, peak_stress):
+    keys = {"bts_mpa": peak_stress / 1e6, "uts_mpa": peak_stress / 1e6,
+            "diameter_m": run.test.get("diameter_m"),
+            "thickness_m": run.test.get("thickness_m")}
+    if LOAD in run.curve:
+        keys["peak_load_n"] = float(np.nanmax(run.curve[LOAD]))
+    return keys
+
+
+def triaxial_keys(run, peak_stress):
+    deviator = deviator_curve(run)
+    sigma3 = confining_pa(run)
+    keys = {"sigma1_peak_mpa": peak_stress / 1e6,
+            "sigma3_mpa": scaled(sigma3, 1e-6),
+            "deviator_peak_mpa": float(np.nanmax(deviator[STRESS])) / 1e6,
+            "ucs_mpa": peak_stress / 1e6}
+    young, fit, nu, nu_fit, eps0 = seating_corrected_elastic(deviator,
+                                                             run.test)
+    keys.update(elastic_keys(young, fit, nu, nu_fit))
+    keys["seating_strain"] = finite_or_none(eps0)
+    return keys
+
+
+def extension_keys(run, peak_stress):
+    rise = rise_curve(run.curve)
+    secant, fit = young_modulus(rise)
+    nu_secant, nu_fit = poisson(rise, run.test)
+    keys = {"sigma3_failure_mpa": -peak_stress / 1e6,
+            "sigma1_mpa": scaled(confining_pa(run), 1e-6),
+            "ucs_mpa": peak_stress / 1e6}
+    keys.update(elastic_keys(secant, fit, nu_secant, nu_fit))
+    return keys
+
+
+TEST_KEYS = {"ucs": uniaxial_keys, "uts": uniaxial_keys,
+             "brazilian": brazilian_keys, "triaxial": triaxial_keys,
+             "extension": extension_keys}
+
+
+def curve_warnings(run, curve):
+    """Sentences about a curve that is probably not what the user meant."""
+    stress = curve[STRESS]
+    found = []
+    negative = int(np.count_nonzero(stress < 0))
+    if run.test.get("test") != "extension" and \
+            negative > NEGATIVE_ROWS_WARNING * len(stress):
+        found.append(f"stress_axial_pa is negative in {negative} of "
+                     f"{len(stress)} rows: check its sign (compression "
+                     f"positive for ucs, triaxial, brazilian; extension "
+                     f"positive for uts, extension)")
+    if peak(curve)[2] == 0:
+        found.append("the peak is the first row: the stress never rose")
+    return found
+
+
+def bending_share_stats(cracks, step):
+    """Mean, quartiles and bending-dominated share (> 0.5) of the broken
+    bonds' bending_share up to step; None without the column or cracks."""
+    if BENDING_SHARE not in cracks:
+        return None
+    keep = (cracks["step"] <= step) & np.isin(cracks["mode"], (
+        MODE_TENSILE, MODE_SHEAR)) & np.isfinite(cracks[BENDING_SHARE])
+    values = cracks[BENDING_SHARE][keep]
+    if len(values) == 0:
+        return None
+    modes = cracks["mode"][keep]
+    q25, median, q75 = np.percentile(values, [25, 50, 75])
+    by_mode = {name: float(np.mean(values[modes == mode]))
+               if np.any(modes == mode) else None
+               for name, mode in (("tensile", MODE_TENSILE),
+                                  ("shear", MODE_SHEAR))}
+    return {"n": int(len(values)), "mean": float(np.mean(values)),
+            "q25": float(q25), "median": float(median), "q75": float(q75),
+            "dominated_pct": 100.0 * float(np.mean(values > 0.5)),
+            "mean_tensile": by_mode["tensile"],
+            "mean_shear": by_mode["shear"]}
+
+
+def bending_keys(cracks, peak_step, step_80):
+    keys = {}
+    for suffix, step in (("peak", peak_step), ("80", step_80)):
+        stats = bending_share_stats(cracks, step)
+        if stats is not None:
+            keys[f"bending_share_mean_{suffix}"] = stats["mean"]
+            keys[f"bending_share_median_{suffix}"] = stats["median"]
+            keys[f"bending_dominated_pct_{suffix}"] = stats["dominated_pct"]
+    return keys
+
+
 def summarize(run):
     """The summary.json dictionary of a run (see post/README.md)."""
-    curve, cracks = run.curve, run.cracks
+    curve, cracks = statistic_curve(run), run.cracks
     peak_stress, peak_strain, peak_index = peak(curve)
+    peak_step = float(curve[STEP][peak_index])
     point80 = point_80_post_peak(curve)
-    secant, fit = young_modulus(curve)
-    nu_secant, nu_fit = poisson(curve, run.test)
-    tensile_peak, shear_peak = crack_counts(cracks, curve[STEP][peak_index])
+    tensile_peak, shear_peak = crack_counts(cracks, peak_step)
     tensile_80, shear_80 = crack_counts(cracks, point80.step)
-    test = run.test.get("test")
-    return {
-        "test": test,
-        STRENGTH_KEY.get(test, "ucs_mpa"): peak_stress / 1e6,
+    summary = {"test": run.test["test"]}
+    summary.update(TEST_KEYS[run.test["test"]](run, peak_stress))
+    summary.update({
         "peak_strain": peak_strain,
-        "peak_step": float(curve[STEP][peak_index]),
-        "young_gpa": scaled(secant, 1e-9),
-        "young_fit_gpa": scaled(fit, 1e-9),
-        "poisson": finite_or_none(nu_secant),
-        "poisson_fit": finite_or_none(nu_fit),
+        "peak_step": peak_step,
         "strain_80": point80.strain,
         "stress_80_mpa": point80.stress / 1e6,
         "step_80": point80.step,
@@ -343,10 +597,25 @@ def summarize(run):
         "eta_pct_80": eta_pct(tensile_80, shear_80),
         "chi": run.test.get("chi"),
         "tau_over_sigma": run.test.get("tau_over_sigma"),
-    }
+    })
+    summary.update(bending_keys(cracks, peak_step, point80.step))
+    summary["warnings"] = curve_warnings(run, curve)
+    return summary
 
 
 def strength_mpa(summary):
     """The peak strength of a summary, whichever key holds it."""
     return summary.get("ucs_mpa", summary.get("uts_mpa"))
 
+
+def volumetric_strain(curve, test):
+    """eps_v = eps_ax - 2 * sign * eps_lat, signed like strain_axial
+    (sign = poisson_sign: lateral expansion reduces a compressive eps_v)."""
+    return curve[STRAIN] - 2.0 * poisson_sign(test) * curve[LATERAL]
+
+
+def azimuth_deg(cracks):
+    """Azimuth of the crack normal in the x-y plane, degrees in [0, 180):
+    a normal and its opposite are one orientation."""
+    azimuth = np.degrees(np.arctan2(cracks["ny"], cracks["nx"])) % 180.0
+    return np.round(azimuth, ANGLE_DECIMALS) % 180.0

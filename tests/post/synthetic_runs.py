@@ -16,6 +16,18 @@ Known answers (stress scale 1):
   cracks are counted up to row 33, step 33000
   lateral strain: slope 0.1 on the seating segment, 0.25 on the elastic one
   -> secant nu at 50 % = (1e-4 + 0.25*0.002)/0.003 = 0.2, fitted nu = 0.25
+
+Other tests reuse the same curve (write_run's test argument):
+  triaxial:  the curve is the deviator q; stress_axial_pa = q + SIGMA3_PA.
+             The 20-50 % fit (20 GPa line through 10 MPa at 0.001) reaches
+             q = 0 at the seating strain 0.0005, so the corrected secant is
+             50 MPa / (0.003 - 0.0005) = 20 GPa and the corrected nu is
+             (6e-4 - 0.5e-4) / 0.0025 = 0.22.
+  extension: stress_axial_pa = curve - SIGMA1_PA (it rises from -sigma1), so
+             sigma3 at failure = -(100 - 20) MPa; the 80 % point of the
+             80 MPa peak (64 MPa) lies on the softening segment at strain
+             0.006 + 16/40000 = 0.0064.
+  brazilian: sigma_t = 0.1 * curve, load_n = sigma_t * pi * D * t / 2.
 """
 
 import json
@@ -56,6 +68,17 @@ N_TENSILE_80, N_SHEAR_80 = 4, 3
 ETA_PEAK = 25.0
 ETA_80 = 300.0 / 7.0
 
+SIGMA3_PA = 5e6
+SIGMA1_PA = 20e6
+TRIAXIAL_YOUNG_GPA = 20.0
+TRIAXIAL_SEATING_STRAIN = 0.0005
+TRIAXIAL_POISSON = 0.22
+EXTENSION_SIGMA3_MPA = -80.0
+EXTENSION_STRAIN_80 = 0.0064
+DISC_DIAMETER_M = 0.05
+DISC_THICKNESS_M = 0.025
+BTS_MPA = 10.0
+
 CRACK_HEADER = ("step,time_s,id1,id2,mode,x_m,y_m,z_m,nx,ny,nz,radius_m,"
                 "fn_N,fs_N,mb_Nm,mt_Nm,delta_n_m,theta_rad,softened,"
                 "released_J,dissipated_J")
@@ -80,45 +103,80 @@ def normal_at_angle(alpha_deg, azimuth_deg=30.0):
             np.sin(alpha))
 
 
-def crack_line(step, mode, normal, index):
+def crack_line(step, mode, normal, index, extra=()):
     nx, ny, nz = normal
     values = [step, step * 1e-8, index, index + 1000, mode, 0.0, 0.0, 0.0,
-              nx, ny, nz, 5e-4, 1.0, 0.5, 0.0, 0.0, 1e-7, 0.0, 0, 1e-6, 0.0]
+              nx, ny, nz, 5e-4, 1.0, 0.5, 0.0, 0.0, 1e-7, 0.0, 0, 1e-6,
+              0.0] + list(extra)
     return ",".join(repr(float(v)) if isinstance(v, float) else str(v)
                     for v in values)
 
 
-def write_curve(run_dir, columns, with_lateral=True):
-    names = ["step", "time_s", "strain_axial", "stress_axial_pa"]
-    if with_lateral:
-        names.append("strain_lateral")
+def test_columns(columns, test):
+    """Add or change the columns a test's scene writes (module docstring)."""
+    stress = columns["stress_axial_pa"]
+    if test == "triaxial":
+        columns["stress_deviatoric_pa"] = stress.copy()
+        columns["stress_axial_pa"] = stress + SIGMA3_PA
+        columns["stress_lateral_pa"] = np.full_like(stress, SIGMA3_PA)
+    elif test == "extension":
+        columns["stress_axial_pa"] = stress - SIGMA1_PA
+        columns["sigma_axial_pa"] = SIGMA1_PA - stress
+    elif test == "brazilian":
+        columns["stress_axial_pa"] = 0.1 * stress
+        columns["load_n"] = 0.1 * stress * np.pi * DISC_DIAMETER_M * \
+            DISC_THICKNESS_M / 2
+    return columns
+
+
+def write_curve(run_dir, columns, with_lateral=True, comment_line=False):
+    """comment_line: a '#' line after the header, as older scenes wrote."""
+    names = [n for n in columns if n != "strain_lateral" or with_lateral]
     names = names[::-1]
     with open(os.path.join(run_dir, "stress_strain.csv"), "w") as handle:
         handle.write(",".join(names) + "\n")
+        if comment_line:
+            handle.write("# Fix print output for fix out\n")
         for k in range(len(columns["step"])):
             handle.write(",".join(repr(float(columns[n][k])) for n in names)
                          + "\n")
 
 
-def write_cracks(run_dir, events, angles_deg=None):
-    """events: (step, mode); angles_deg: normal angle of each (default 0)."""
+def write_cracks(run_dir, events, angles_deg=None, bending=None):
+    """events: (step, mode); angles_deg: normal angle of each (default 0);
+    bending: bending_share of each (no such column when None)."""
     angles_deg = angles_deg or [0.0] * len(events)
+    header = CRACK_HEADER + ("" if bending is None else ",bending_share")
     with open(os.path.join(run_dir, "cracks.csv"), "w") as handle:
-        handle.write(CRACK_HEADER + "\n")
+        handle.write(header + "\n")
         for k, ((step, mode), angle) in enumerate(zip(events, angles_deg)):
-            handle.write(crack_line(step, mode, normal_at_angle(angle), k)
-                         + "\n")
+            extra = () if bending is None else (float(bending[k]),)
+            handle.write(crack_line(step, mode, normal_at_angle(angle), k,
+                                    extra) + "\n")
 
 
 def write_run(run_dir, test="ucs", chi=6.67, tau_over_sigma=10.0,
               stress_scale=1.0, events=CRACK_EVENTS, angles_deg=None,
-              with_lateral=True):
+              with_lateral=True, bending=None, comment_line=False):
     os.makedirs(run_dir, exist_ok=True)
     with open(os.path.join(run_dir, "test.json"), "w") as handle:
-        json.dump({"test": test, "diameter_m": 0.05, "height_m": 0.1,
-                   "chi": chi, "tau_over_sigma": tau_over_sigma}, handle)
-    lateral_sign = -1.0 if test == "uts" else 1.0
-    write_curve(run_dir, curve_columns(stress_scale, lateral_sign),
-                with_lateral)
-    write_cracks(run_dir, events, angles_deg)
+        json.dump(test_json(test, chi, tau_over_sigma), handle)
+    lateral_sign = -1.0 if test in ("uts", "extension") else 1.0
+    columns = test_columns(curve_columns(stress_scale, lateral_sign), test)
+    write_curve(run_dir, columns, with_lateral, comment_line)
+    write_cracks(run_dir, events, angles_deg, bending)
     return run_dir
+
+
+def test_json(test, chi, tau_over_sigma):
+    content = {"test": test, "diameter_m": 0.05, "height_m": 0.1,
+               "chi": chi, "tau_over_sigma": tau_over_sigma}
+    if test == "triaxial":
+        content["confining_pa"] = SIGMA3_PA
+    elif test == "extension":
+        content["confining_pa"] = SIGMA1_PA
+    elif test == "brazilian":
+        content.update(diameter_m=DISC_DIAMETER_M,
+                       thickness_m=DISC_THICKNESS_M)
+        del content["height_m"]
+    return content

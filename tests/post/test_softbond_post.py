@@ -244,5 +244,42 @@ class LoadRunTest(CloseMixin, unittest.TestCase):
             self.assertNotIn(other, summary, test)
 
 
+class TestAwareTest(CloseMixin, unittest.TestCase):
+    def test_brazilian_stress_is_2p_over_pi_d_t_from_the_load(self):
+        curve = dict(syn.curve_columns(), load_n=np.array([0.0, 1000.0]))
+        run = sp.Run("memory", {"test": "brazilian", "diameter_m": 0.05,
+                                "thickness_m": 0.025}, curve, {})
+        self.assertClose(sp.brazilian_stress(run)[1],
+                         2 * 1000.0 / (math.pi * 0.05 * 0.025))
+
+    def test_brazilian_stress_without_load_is_the_stress_column(self):
+        curve = syn.curve_columns()
+        run = sp.Run("memory", {"test": "brazilian"}, curve, {})
+        self.assertIs(sp.brazilian_stress(run), curve["stress_axial_pa"])
+
+    def test_volumetric_strain_is_axial_minus_twice_lateral_expansion(self):
+        curve = {"strain_axial": np.array([0.01]),
+                 "strain_lateral": np.array([0.002])}
+        self.assertClose(sp.volumetric_strain(curve, {"test": "ucs"})[0],
+                         0.006)
+        curve["strain_lateral"] = np.array([-0.002])
+        self.assertClose(sp.volumetric_strain(curve, {"test": "uts"})[0],
+                         0.006)
+
+    def test_azimuth_treats_opposite_normals_as_one(self):
+        cracks = {"nx": np.array([1.0, -1.0, 0.0, -1.0]),
+                  "ny": np.array([1.0, -1.0, -1.0, 0.0]),
+                  "nz": np.zeros(4)}
+        np.testing.assert_allclose(sp.azimuth_deg(cracks),
+                                   [45.0, 45.0, 90.0, 0.0], atol=1e-12)
+
+    def test_unknown_test_name_is_a_run_error_listing_known_tests(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            syn.write_run(tmp, test="UCS")
+            with self.assertRaisesRegex(sp.RunError,
+                                        "known tests: ucs, uts, triaxial"):
+                sp.load_run(tmp)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -3,14 +3,18 @@
 Run with pvbatch (normally through the ``post/render-cracks`` launcher):
 
     xvfb-run -a pvbatch post/paraview/render_cracks.py RUN_DIR OUT.png \
-        [--step N | --last] [--view iso|front|side|top] [--size WxH]
+        [--at peak|80|stop|STEP] [--view iso|front|side|top] [--size WxH]
 
-Each crack (a vertex of ``cracks_<step>.vtp``) is drawn as a thin disc
-(cylinder glyph, radius = ``radius``, height = 0.1 * radius) whose axis is
-the crack ``normal``; tensile cracks (mode 1) blue, shear cracks (mode 2)
-green.  If ``RUN_DIR/particles/particles_<step>.vtk`` files exist, the one
-whose step is closest to the crack step is drawn underneath as faint grey
-spheres.  A text annotation gives the counts ("tensile: N, shear: M").
+The state drawn is step S of --at (default: the 80 % post-peak point, the
+state analyze-run's statistics use; crack_state.py says how S is found).
+The cracks are the rows of cracks.csv with step <= S, so the picture holds
+exactly the cracks the statistics count; without cracks.csv they come from
+the VTK frame at or before S (a warning says when that frame holds fewer
+cracks than cracks.csv). Each crack is a thin disc (cylinder glyph, radius
+= bond radius, height = 0.1 * radius) whose axis is the crack normal;
+tensile cracks (mode 1) blue, shear cracks (mode 2) green. The particle
+frame at or before S is drawn underneath as faint grey spheres, with the
+specimen's outline, a scale bar and the mode counts.
 """
 
 import argparse
@@ -19,6 +23,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import crack_common as cc  # noqa: E402
+import crack_state as cs  # noqa: E402
 
 
 def parse_args(argv):
@@ -30,15 +35,24 @@ def parse_args(argv):
                    "(or the path of a crack .pvd file)")
     p.add_argument("out_png", help="output PNG file")
     g = p.add_mutually_exclusive_group()
+    g.add_argument("--at", default=None,
+                   help="state to draw: peak, 80 (80 %% post-peak, the "
+                        "default: the state the statistics use), stop, or a "
+                        "step number")
     g.add_argument("--step", type=int, default=None,
-                   help="output step to render (default: last). If there is no "
-                        "crack file for exactly this step, the next later file "
-                        "is used and cracks with step > N are left out.")
-    g.add_argument("--last", action="store_true", help="render the last step (default)")
+                   help="the same as --at STEP")
+    g.add_argument("--last", action="store_true", help="the same as --at stop")
+    p.add_argument("--cracks", choices=("auto", "csv", "vtk"), default="auto",
+                   help="crack source: cracks.csv rows up to the step (exact), "
+                        "or the VTK frame at or before it; auto (default): "
+                        "cracks.csv when it exists")
     p.add_argument("--view", choices=sorted(cc.VIEW_DIRECTIONS), default="iso",
                    help="camera direction (front: x right z up; side: y right "
                         "z up; iso: from (+x,-y,+z); default iso)")
-    p.add_argument("--size", default="1200x900", help="image size WxH (default 1200x900)")
+    p.add_argument("--size", default="auto",
+                   help="image size WxH, or auto (default): %d px high, as "
+                        "wide as the specimen needs (at least %d px, for the "
+                        "text and the legend)" % (cs.AUTO_HEIGHT, cs.AUTO_MIN_WIDTH))
     p.add_argument("--particles", default=None,
                    help="particle file to draw instead of the automatic choice, "
                         "or 'none' to draw no particles")
@@ -51,17 +65,24 @@ def parse_args(argv):
     p.add_argument("--no-legend", action="store_true", help="no colour legend")
     p.add_argument("--axes", action="store_true", help="show the orientation axes")
     p.add_argument("--title", default=None, help="extra text line above the counts")
-    p.add_argument("--zoom", type=float, default=1.15,
-                   help="camera dolly factor after fitting the specimen "
-                        "(>1 zooms in; default %(default)s)")
+    p.add_argument("--zoom", type=float, default=1.0,
+                   help="zoom factor after fitting the specimen, its outline "
+                        "and the scale bar into the image (>1 zooms in; "
+                        "default %(default)s)")
+    p.add_argument("--no-outline", action="store_true",
+                   help="no specimen outline")
+    p.add_argument("--no-scale-bar", action="store_true", help="no scale bar")
     a = p.parse_args(argv)
-    try:
-        w, h = (int(v) for v in a.size.lower().split("x"))
-        if w <= 0 or h <= 0:
-            raise ValueError
-    except ValueError:
-        p.error("--size must look like 1200x900")
-    a.size = (w, h)
+    if a.zoom <= 0:
+        p.error("--zoom must be > 0, got %g" % a.zoom)
+    if a.size != "auto":
+        try:
+            w, h = (int(v) for v in a.size.lower().split("x"))
+            if w <= 0 or h <= 0:
+                raise ValueError
+        except ValueError:
+            p.error("--size must be auto or look like 1200x900, got %r" % a.size)
+        a.size = (w, h)
     if a.particle_opacity != "auto":
         try:
             a.particle_opacity = float(a.particle_opacity)
@@ -70,22 +91,27 @@ def parse_args(argv):
     return a
 
 
-def choose_crack_file(series, step):
-    """(path, file_step, max_step_filter or None)."""
-    if step is None:
-        s, _, path = series[-1]
-        return path, s, None
-    for s, _, path in series:
-        if s == step:
-            return path, s, None
-    later = [x for x in series if x[0] > step]
-    if later:
-        s, _, path = later[0]
-        return path, s, step
-    s, _, path = series[-1]
-    sys.stderr.write("render-cracks: step %d is after the last crack output "
-                     "(%d); rendering step %d\n" % (step, s, s))
-    return path, s, None
+def requested_state(args):
+    """(state for crack_state.resolve_step, explicitly given?)."""
+    if args.step is not None:
+        return cs.parse_at(str(args.step)), True
+    if args.last:
+        return "stop", True
+    if args.at is not None:
+        return cs.parse_at(args.at), True
+    return "80", False
+
+
+def resolve(run_dir, args, series):
+    at, explicit = requested_state(args)
+    last = series[-1][0] if series else None
+    try:
+        return cs.resolve_step(run_dir, at, last)
+    except cs.StateError as error:
+        if explicit:
+            raise
+        sys.stderr.write("render-cracks: %s; drawing the stop state\n" % error)
+        return cs.resolve_step(run_dir, "stop", last)
 
 
 def read_cracks(path, max_step=None):
@@ -139,23 +165,69 @@ def read_cracks(path, max_step=None):
     return out, counts
 
 
-def main(argv):
-    args = parse_args(argv)
+def polydata_from_csv(cracks):
+    """vtkPolyData, one vertex per crack, arrays mode, normal, radius, step."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
+    from vtkmodules.vtkCommonCore import vtkPoints
+
+    n = len(cracks["step"])
+    points = vtkPoints()
+    points.SetData(numpy_to_vtk(np.column_stack(
+        [cracks["x_m"], cracks["y_m"], cracks["z_m"]]).astype(float),
+        deep=True))
+    verts = vtkCellArray()
+    for k in range(n):
+        verts.InsertNextCell(1)
+        verts.InsertCellPoint(k)
+    out = vtkPolyData()
+    out.SetPoints(points)
+    out.SetVerts(verts)
+    normal = np.column_stack([cracks["nx"], cracks["ny"], cracks["nz"]])
+    for name, values in (("mode", cracks["mode"].astype(np.int32)),
+                         ("normal", normal.astype(float)),
+                         ("radius", cracks["radius_m"].astype(float)),
+                         ("step", cracks["step"].astype(np.int64))):
+        array = numpy_to_vtk(np.ascontiguousarray(values), deep=True)
+        array.SetName(name)
+        out.GetPointData().AddArray(array)
+    return out
+
+
+def crack_set(run_dir, args, series, step):
+    """(polydata, {mode: count}, source text) of the cracks at step."""
+    from_csv = cs.csv_cracks(run_dir, step)
+    use_csv = args.cracks == "csv" or (args.cracks == "auto"
+                                       and from_csv is not None)
+    if use_csv:
+        if from_csv is None:
+            raise cs.StateError("%s: no cracks.csv (--cracks csv)" % run_dir)
+        return (polydata_from_csv(from_csv), cs.mode_counts(from_csv["mode"]),
+                "cracks.csv")
+    frame = cs.at_or_before(series, step)
+    if frame is None:
+        raise cs.StateError("%s: no cracks.csv, no cracks.pvd or cracks_*.vtp"
+                            % run_dir)
+    polydata, counts = read_cracks(frame[2], step)
+    if frame[0] > step:
+        sys.stderr.write("render-cracks: WARNING: the first crack frame is "
+                         "step %d, after step %d\n" % (frame[0], step))
+    if from_csv is not None and polydata.GetNumberOfPoints() < len(from_csv["step"]):
+        sys.stderr.write(
+            "render-cracks: WARNING: frame %s (step %d) holds %d cracks, "
+            "cracks.csv has %d at step %d; the picture misses %d (use "
+            "--cracks csv)\n" % (os.path.basename(frame[2]), frame[0],
+                                 polydata.GetNumberOfPoints(),
+                                 len(from_csv["step"]), step,
+                                 len(from_csv["step"]) - polydata.GetNumberOfPoints()))
+    return polydata, counts, os.path.basename(frame[2])
+
+
+def new_view(args):
     from paraview import simple as pvs
-
-    run_dir = os.path.abspath(args.run_dir)
-    series = cc.find_crack_series(run_dir)
-    if not series:
-        sys.stderr.write("render-cracks: no cracks.pvd / cracks_*.vtp in %s\n" % run_dir)
-        return 2
-    crack_path, crack_step, max_step = choose_crack_file(series, args.step)
-    shown_step = crack_step if max_step is None else max_step
-    cracks, counts = read_cracks(crack_path, max_step)
-    n_cracks = cracks.GetNumberOfPoints()
-
     view = pvs.CreateView("RenderView")
     pvs.SetActiveView(view)
-    view.ViewSize = list(args.size)
     view.Background = [1.0, 1.0, 1.0]
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
@@ -163,94 +235,217 @@ def main(argv):
     if hasattr(view, "UseFXAA"):
         view.UseFXAA = 1
     cc.setup_lighting(view)
+    return view
 
-    bounds = None
 
-    def merge(b, c):
-        if b is None:
-            return list(c)
-        return [min(b[0], c[0]), max(b[1], c[1]), min(b[2], c[2]),
-                max(b[3], c[3]), min(b[4], c[4]), max(b[5], c[5])]
-
-    # -- particles (optional) ---------------------------------------------
+def particle_path(run_dir, args, step):
     if args.particles is None:
-        ppath = cc.closest_particle_file(cc.find_particle_files(run_dir), shown_step)
-    elif args.particles.lower() == "none":
-        ppath = None
-    else:
-        ppath = os.path.abspath(args.particles)
-    if ppath:
-        preader = pvs.OpenDataFile(ppath)
-        if preader is None:
-            sys.stderr.write("render-cracks: cannot open particle file %s\n" % ppath)
-        else:
-            preader.UpdatePipeline()
-            if preader.GetDataInformation().GetNumberOfPoints() > 0:
-                pglyph = cc.make_particle_glyph(preader)
-                pglyph.UpdatePipeline()
-                pbounds = pglyph.GetDataInformation().GetBounds()
-                opacity = args.particle_opacity
-                if opacity == "auto":
-                    opacity = cc.auto_particle_opacity(
-                        pbounds, cc.particle_radius(preader), args.view)
-                pdisp = pvs.Show(pglyph, view)
-                cc.style_particle_display(pdisp, opacity)
-                bounds = merge(bounds, pbounds)
-                sys.stdout.write("render-cracks: particles %s (opacity %.3g)\n"
-                                 % (ppath, opacity))
-            else:
-                sys.stdout.write("render-cracks: particles %s (empty)\n" % ppath)
+        chosen = cs.at_or_before(cc.find_particle_files(run_dir), step)
+        return chosen[1] if chosen else None
+    if args.particles.lower() == "none":
+        return None
+    return os.path.abspath(args.particles)
 
-    # -- cracks --------------------------------------------------------------
-    if n_cracks > 0:
-        csrc = pvs.TrivialProducer(registrationName="cracks")
-        csrc.GetClientSideObject().SetOutput(cracks)
-        csrc.UpdatePipeline()
-        arrays = [cracks.GetPointData().GetArrayName(i)
-                  for i in range(cracks.GetPointData().GetNumberOfArrays())]
-        cglyph = cc.make_crack_glyph(csrc, arrays=arrays)
-        cdisp = pvs.Show(cglyph, view)
-        labels = dict((m, "%s: %d" % (cc.MODE_NAMES.get(m, "mode %d" % m), c))
-                      for m, c in counts.items())
-        lut = cc.mode_lookup_table(labels)
-        cc.style_crack_display(cdisp, lut)
-        if not args.no_legend:
-            bar = pvs.GetScalarBar(lut, view)
-            cc.style_legend(bar)
-        cglyph.UpdatePipeline()
-        if bounds is None:
-            bounds = list(cglyph.GetDataInformation().GetBounds())
 
-    # -- annotation ----------------------------------------------------------
+def show_particles(view, path, args):
+    """Draw the particle file; return its bounds or None."""
+    from paraview import simple as pvs
+    reader = pvs.OpenDataFile(path)
+    if reader is None:
+        sys.stderr.write("render-cracks: cannot open particle file %s\n" % path)
+        return None
+    reader.UpdatePipeline()
+    if reader.GetDataInformation().GetNumberOfPoints() == 0:
+        sys.stdout.write("render-cracks: particles %s (empty)\n" % path)
+        return None
+    glyph = cc.make_particle_glyph(reader)
+    glyph.UpdatePipeline()
+    bounds = list(glyph.GetDataInformation().GetBounds())
+    opacity = args.particle_opacity
+    if opacity == "auto":
+        opacity = cc.auto_particle_opacity(bounds, cc.particle_radius(reader),
+                                           args.view)
+    cc.style_particle_display(pvs.Show(glyph, view), opacity)
+    sys.stdout.write("render-cracks: particles %s (opacity %.3g)\n"
+                     % (path, opacity))
+    return bounds
+
+
+def show_cracks(view, cracks, counts, args):
+    """Draw the crack discs; return their bounds or None."""
+    from paraview import simple as pvs
+    if cracks.GetNumberOfPoints() == 0:
+        return None
+    source = pvs.TrivialProducer(registrationName="cracks")
+    source.GetClientSideObject().SetOutput(cracks)
+    source.UpdatePipeline()
+    arrays = [cracks.GetPointData().GetArrayName(i)
+              for i in range(cracks.GetPointData().GetNumberOfArrays())]
+    glyph = cc.make_crack_glyph(source, arrays=arrays)
+    labels = dict((m, "%s: %d" % (cc.MODE_NAMES.get(m, "mode %d" % m), c))
+                  for m, c in counts.items())
+    lut = cc.mode_lookup_table(labels)
+    cc.style_crack_display(pvs.Show(glyph, view), lut)
+    if not args.no_legend:
+        cc.style_legend(pvs.GetScalarBar(lut, view))
+    glyph.UpdatePipeline()
+    return list(glyph.GetDataInformation().GetBounds())
+
+
+def show_lines(view, lines, name, colour, width):
+    """Draw polylines (arrays of points); return the points."""
+    from paraview import simple as pvs
+    from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
+    from vtkmodules.vtkCommonCore import vtkPoints
+    points, cells = vtkPoints(), vtkCellArray()
+    for line in lines:
+        cells.InsertNextCell(len(line))
+        for p in line:
+            cells.InsertCellPoint(points.InsertNextPoint(*p))
+    data = vtkPolyData()
+    data.SetPoints(points)
+    data.SetLines(cells)
+    source = pvs.TrivialProducer(registrationName=name)
+    source.GetClientSideObject().SetOutput(data)
+    display = pvs.Show(source, view)
+    display.ColorArrayName = ["POINTS", ""]
+    display.AmbientColor = list(colour)
+    display.DiffuseColor = list(colour)
+    display.LineWidth = width
+    return [p for line in lines for p in line]
+
+
+def box_corners(bounds):
+    return [(bounds[i], bounds[2 + j], bounds[4 + k])
+            for i in (0, 1) for j in (0, 1) for k in (0, 1)]
+
+
+def outline(test, particle_bounds, crack_bounds, view_dir):
+    shape = cs.specimen_shape(test, particle_bounds, crack_bounds)
+    if shape is None:
+        return None, None
+    return cs.outline_polylines(*shape, view_dir=view_dir), shape
+
+
+def show_scale_bar(view, points, right, up, span):
+    """Draw a scale bar below the points; return its end points and text."""
+    from paraview import simple as pvs
+    start, end, length = cs.scale_bar(points, right, up, span)
+    show_lines(view, [[start, end]], "scale bar", (0.0, 0.0, 0.0), 4.0)
+    label = pvs.Text(registrationName="scale label",
+                     Text=cs.length_text(length))
+    display = pvs.Show(label, view)
+    display.TextPropMode = "Billboard 3D Text"
+    right = (end - start) / length
+    display.BillboardPosition = list(end + 0.04 * span * right)
+    display.Justification = "Left"
+    display.VerticalJustification = "Center"
+    display.Color = [0.0, 0.0, 0.0]
+    display.FontSize = 16
+    return [start, end], length
+
+
+def show_text(view, lines):
+    from paraview import simple as pvs
+    text = pvs.Text(registrationName="counts", Text="\n".join(lines))
+    display = pvs.Show(text, view)
+    display.Color = [0.0, 0.0, 0.0]
+    display.FontSize = 18
+    display.Justification = "Left"
+    display.WindowLocation = "Upper Left Corner"
+
+
+def frame_camera(view, points, direction, up, args):
+    """Parallel projection filling the image with the points."""
+    import numpy as np
+    right, image_up = cs.view_basis(direction, up)
+    if args.size == "auto":
+        args.size = cs.auto_size(points, right, image_up)
+    view.ViewSize = list(args.size)
+    aspect = args.size[0] / float(args.size[1])
+    cx, cy, half = cs.fit_parallel(points, right, image_up, aspect)
+    points = np.asarray(points, float)
+    d = np.asarray(direction, float) / np.linalg.norm(direction)
+    depth = (points.mean(axis=0) @ d) * d
+    focal = depth + cx * right + cy * image_up
+    reach = float(np.ptp(points, axis=0).max()) * 3.0 + 1e-9
+    view.CameraFocalPoint = list(focal)
+    view.CameraPosition = list(focal + d * reach)
+    view.CameraViewUp = list(up)
+    view.CameraParallelProjection = 1
+    view.CameraParallelScale = half / args.zoom
+
+
+def counts_lines(args, state_text, counts, n_cracks, source, scale):
     n_t = counts.get(cc.MODE_TENSILE, 0)
     n_s = counts.get(cc.MODE_SHEAR, 0)
-    lines = []
-    if args.title:
-        lines.append(args.title)
-    lines.append("step %d" % shown_step)
+    lines = [args.title] if args.title else []
+    lines.append(state_text)
     lines.append("tensile: %d, shear: %d" % (n_t, n_s))
     other = n_cracks - n_t - n_s
     if other:
         lines.append("other mode: %d" % other)
-    text = pvs.Text(registrationName="counts", Text="\n".join(lines))
-    tdisp = pvs.Show(text, view)
-    tdisp.Color = [0.0, 0.0, 0.0]
-    tdisp.FontSize = 18
-    tdisp.WindowLocation = "Upper Left Corner"
+    if scale is not None:
+        lines.append("scale bar %s" % cs.length_text(scale))
+    return lines
 
-    if bounds is None:
-        bounds = [-1.0, 1.0, -1.0, 1.0, -1.0, 1.0]
-    cc.set_camera(view, bounds, args.view, args.zoom)
+
+def main(argv):
+    args = parse_args(argv)
+    from paraview import simple as pvs
+
+    run_dir = os.path.abspath(args.run_dir)
+    if not os.path.isdir(run_dir) and not run_dir.endswith(".pvd"):
+        sys.stderr.write("render-cracks: %s: not a directory\n" % run_dir)
+        return 2
+    series = cc.find_crack_series(run_dir)
+    if run_dir.endswith(".pvd"):
+        run_dir = os.path.dirname(run_dir)
+    try:
+        step, state_text = resolve(run_dir, args, series)
+        cracks, counts, source = crack_set(run_dir, args, series, step)
+    except cs.StateError as error:
+        sys.stderr.write("render-cracks: %s\n" % error)
+        return 2
+    test = cs.read_json(os.path.join(run_dir, "test.json"))
+    direction, up = cc.VIEW_DIRECTIONS[args.view]
+
+    view = new_view(args)
+    ppath = particle_path(run_dir, args, step)
+    particle_bounds = show_particles(view, ppath, args) if ppath else None
+    crack_bounds = show_cracks(view, cracks, counts, args)
+    points = []
+    for bounds in (particle_bounds, crack_bounds):
+        if bounds is not None:
+            points += box_corners(bounds)
+    lines, shape = outline(test, particle_bounds, crack_bounds, direction)
+    if lines is not None:
+        if not args.no_outline:
+            show_lines(view, lines, "outline", (0.25, 0.25, 0.25), 2.0)
+        points = [p for line in lines for p in line]
+    if not points:
+        points = box_corners([-1e-3, 1e-3] * 3)
+    scale = None
+    if not args.no_scale_bar:
+        span = shape[2] if shape else max(
+            max(p[i] for p in points) - min(p[i] for p in points) for i in range(3))
+        bar, scale = show_scale_bar(view, points, *cs.view_basis(direction, up), span)
+        points = list(points) + bar
+    show_text(view, counts_lines(args, state_text, counts,
+                                 cracks.GetNumberOfPoints(), source, scale))
+    frame_camera(view, points, direction, up, args)
 
     out = os.path.abspath(args.out_png)
     if os.path.dirname(out) and not os.path.isdir(os.path.dirname(out)):
         os.makedirs(os.path.dirname(out))
+    pvs._DisableFirstRenderCameraReset()
     pvs.Render(view)
     pvs.SaveScreenshot(out, view, ImageResolution=list(args.size),
                        OverrideColorPalette="WhiteBackground",
                        TransparentBackground=0)
     sys.stdout.write("render-cracks: %s step %d (tensile: %d, shear: %d) -> %s\n"
-                     % (os.path.basename(crack_path), shown_step, n_t, n_s, out))
+                     % (source, step, counts.get(cc.MODE_TENSILE, 0),
+                        counts.get(cc.MODE_SHEAR, 0), out))
     return 0
 
 

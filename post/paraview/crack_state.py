@@ -22,6 +22,8 @@ import softbond_post as sp  # noqa: E402
 STATES = ("peak", "80", "stop")
 AUTO_HEIGHT = 900
 AUTO_MIN_WIDTH = 760
+AUTO_MAX_WIDTH = 1800
+LEGEND_RESERVE = 150  # pixels kept free right (and left) of the specimen
 STATE_TEXT = {"peak": "peak", "80": "80 % post-peak", "stop": "stop"}
 # stop.json 'frames' keys of each state (written by the lab scenes).
 FRAME_KEYS = {"peak": "peak", "80": "post80", "stop": "stop"}
@@ -219,14 +221,15 @@ def fit_parallel(points, right, up, aspect, top=0.16, bottom=0.08,
     return 0.5 * (x.min() + x.max()), 0.5 * (low + high), half
 
 
-def auto_size(points, right, up, height=AUTO_HEIGHT, **headroom):
+def auto_size(points, right, up, height=AUTO_HEIGHT, reserve=0):
     """(width, height) of an image the points fill (fit_parallel's
-    headroom), at least AUTO_MIN_WIDTH wide; width even."""
-    _, _, half = fit_parallel(points, right, up, 1e9, **headroom)
+    headroom) with reserve pixels free on either side (for a legend), at
+    AUTO_MIN_WIDTH to AUTO_MAX_WIDTH wide; width even."""
+    _, _, half = fit_parallel(points, right, up, 1e9)
     points = np.asarray(points, float)
     needed = np.ptp(points @ right) * 1.08 / (2.0 * half)
-    width = max(AUTO_MIN_WIDTH, int(round(needed * height / 2.0)) * 2)
-    return width, height
+    width = int(round(needed * height / 2.0 + reserve)) * 2
+    return min(AUTO_MAX_WIDTH, max(AUTO_MIN_WIDTH, width)), height
 
 
 def scale_bar(points, right, up, span):

@@ -360,7 +360,8 @@ def frame_camera(view, points, direction, up, args):
     import numpy as np
     right, image_up = cs.view_basis(direction, up)
     if args.size == "auto":
-        args.size = cs.auto_size(points, right, image_up)
+        args.size = cs.auto_size(points, right, image_up, reserve=0 if (
+            args.no_legend) else cs.LEGEND_RESERVE)
     view.ViewSize = list(args.size)
     aspect = args.size[0] / float(args.size[1])
     cx, cy, half = cs.fit_parallel(points, right, image_up, aspect)

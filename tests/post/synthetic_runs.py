@@ -103,9 +103,10 @@ def normal_at_angle(alpha_deg, azimuth_deg=30.0):
             np.sin(alpha))
 
 
-def crack_line(step, mode, normal, index, extra=()):
+def crack_line(step, mode, normal, index, extra=(), position=(0.0, 0.0, 0.0)):
     nx, ny, nz = normal
-    values = [step, step * 1e-8, index, index + 1000, mode, 0.0, 0.0, 0.0,
+    x, y, z = (float(c) for c in position)
+    values = [step, step * 1e-8, index, index + 1000, mode, x, y, z,
               nx, ny, nz, 5e-4, 1.0, 0.5, 0.0, 0.0, 1e-7, 0.0, 0, 1e-6,
               0.0] + list(extra)
     return ",".join(repr(float(v)) if isinstance(v, float) else str(v)
@@ -142,29 +143,33 @@ def write_curve(run_dir, columns, with_lateral=True, comment_line=False):
                          + "\n")
 
 
-def write_cracks(run_dir, events, angles_deg=None, bending=None):
+def write_cracks(run_dir, events, angles_deg=None, bending=None,
+                 positions=None):
     """events: (step, mode); angles_deg: normal angle of each (default 0);
-    bending: bending_share of each (no such column when None)."""
+    bending: bending_share of each (no such column when None); positions:
+    (x, y, z) of each in m (default the origin)."""
     angles_deg = angles_deg or [0.0] * len(events)
+    positions = positions or [(0.0, 0.0, 0.0)] * len(events)
     header = CRACK_HEADER + ("" if bending is None else ",bending_share")
     with open(os.path.join(run_dir, "cracks.csv"), "w") as handle:
         handle.write(header + "\n")
         for k, ((step, mode), angle) in enumerate(zip(events, angles_deg)):
             extra = () if bending is None else (float(bending[k]),)
             handle.write(crack_line(step, mode, normal_at_angle(angle), k,
-                                    extra) + "\n")
+                                    extra, positions[k]) + "\n")
 
 
 def write_run(run_dir, test="ucs", chi=6.67, tau_over_sigma=10.0,
               stress_scale=1.0, events=CRACK_EVENTS, angles_deg=None,
-              with_lateral=True, bending=None, comment_line=False):
+              with_lateral=True, bending=None, comment_line=False,
+              positions=None):
     os.makedirs(run_dir, exist_ok=True)
     with open(os.path.join(run_dir, "test.json"), "w") as handle:
         json.dump(test_json(test, chi, tau_over_sigma), handle)
     lateral_sign = -1.0 if test in ("uts", "extension") else 1.0
     columns = test_columns(curve_columns(stress_scale, lateral_sign), test)
     write_curve(run_dir, columns, with_lateral, comment_line)
-    write_cracks(run_dir, events, angles_deg, bending)
+    write_cracks(run_dir, events, angles_deg, bending, positions)
     return run_dir
 
 

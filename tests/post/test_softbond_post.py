@@ -224,6 +224,16 @@ class LoadRunTest(CloseMixin, unittest.TestCase):
         np.testing.assert_array_equal(columns["strain_lateral"],
                                       [math.nan, math.nan, 0.5])
 
+    def test_read_columns_skips_a_comment_block_before_the_header(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "stress_strain.csv")
+            with open(path, "w") as handle:
+                handle.write("# scene ucs\n# units SI\nstep,stress_axial_pa\n"
+                             "0,0.0\n200,1.5e6\n")
+            columns = sp.read_columns(path)
+        self.assertEqual(list(columns["step"]), [0.0, 200.0])
+        self.assertEqual(list(columns["stress_axial_pa"]), [0.0, 1.5e6])
+
     def test_header_only_cracks_file_has_no_cracks(self):
         with tempfile.TemporaryDirectory() as tmp:
             syn.write_run(tmp, events=[])

@@ -100,9 +100,9 @@ def rose(axes, groups, span_deg=90.0, bin_deg=10.0, normalise=False,
                      label=label if offset == 0.0 else None)
     axes.set_thetamin(0)
     axes.set_thetamax(360 if mirror else span_deg)
-    axes.set_rlabel_position(span_deg / 2 + 5 if not mirror else 100)
+    axes.set_rlabel_position(span_deg / 2 + 5 if not mirror else 67.5)
     if not normalise:
-        axes.yaxis.set_major_locator(MaxNLocator(integer=True))
+        axes.yaxis.set_major_locator(MaxNLocator(5, integer=True))
     if title:
         axes.set_title(title, pad=12)
     return axes

@@ -86,6 +86,14 @@ class Table3Test(unittest.TestCase):
         self.assertIn("[4/4]", result.stderr)
         self.assertNotIn("[4/4]", result.stdout)
 
+    def test_wrong_directory_is_one_line_and_exit_2(self):
+        result = subprocess.run([TABLE3, "/nonexistent/run"],
+                                capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertNotIn("Traceback", result.stderr)
+        self.assertIn("table3: error: /nonexistent/run: not a directory",
+                      result.stderr)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -34,10 +34,17 @@ class StateError(Exception):
 
 
 def read_json(path):
+    """The object in a JSON file; {} when there is no such file."""
     if not os.path.isfile(path):
         return {}
-    with open(path) as handle:
-        return json.load(handle)
+    try:
+        with open(path) as handle:
+            content = json.load(handle)
+    except ValueError as error:
+        raise StateError(f"{path}: not valid JSON ({error})")
+    if not isinstance(content, dict):
+        raise StateError(f"{path}: not a JSON object")
+    return content
 
 
 def parse_at(text):

@@ -22,7 +22,6 @@ Optional environment variables:
                                 (useful with pvbatch; see README.md)
 """
 
-import glob
 import os
 import sys
 import tempfile

@@ -388,7 +388,31 @@ def counts_lines(args, state_text, counts, n_cracks, source, scale):
         lines.append("other mode: %d" % other)
     if scale is not None:
         lines.append("scale bar %s" % cs.length_text(scale))
+    lines.append("cracks from %s" % source)
     return lines
+
+
+def draw_frame(view, args, test, particle_bounds, crack_bounds):
+    """Draw the outline and the scale bar; return (points to frame, scale
+    bar length or None)."""
+    direction, up = cc.VIEW_DIRECTIONS[args.view]
+    points = []
+    for bounds in (particle_bounds, crack_bounds):
+        if bounds is not None:
+            points += box_corners(bounds)
+    lines, shape = outline(test, particle_bounds, crack_bounds, direction)
+    if lines is not None:
+        if not args.no_outline:
+            show_lines(view, lines, "outline", (0.25, 0.25, 0.25), 2.0)
+        points = [p for line in lines for p in line]
+    if not points:
+        points = box_corners([-1e-3, 1e-3] * 3)
+    if args.no_scale_bar:
+        return points, None
+    span = shape[2] if shape else max(
+        max(p[i] for p in points) - min(p[i] for p in points) for i in range(3))
+    bar, scale = show_scale_bar(view, points, *cs.view_basis(direction, up), span)
+    return list(points) + bar, scale
 
 
 def main(argv):
@@ -405,33 +429,17 @@ def main(argv):
     try:
         step, state_text = resolve(run_dir, args, series)
         cracks, counts, source = crack_set(run_dir, args, series, step)
+        test = cs.read_json(os.path.join(run_dir, "test.json"))
     except cs.StateError as error:
         sys.stderr.write("render-cracks: %s\n" % error)
         return 2
-    test = cs.read_json(os.path.join(run_dir, "test.json"))
     direction, up = cc.VIEW_DIRECTIONS[args.view]
 
     view = new_view(args)
     ppath = particle_path(run_dir, args, step)
     particle_bounds = show_particles(view, ppath, args) if ppath else None
     crack_bounds = show_cracks(view, cracks, counts, args)
-    points = []
-    for bounds in (particle_bounds, crack_bounds):
-        if bounds is not None:
-            points += box_corners(bounds)
-    lines, shape = outline(test, particle_bounds, crack_bounds, direction)
-    if lines is not None:
-        if not args.no_outline:
-            show_lines(view, lines, "outline", (0.25, 0.25, 0.25), 2.0)
-        points = [p for line in lines for p in line]
-    if not points:
-        points = box_corners([-1e-3, 1e-3] * 3)
-    scale = None
-    if not args.no_scale_bar:
-        span = shape[2] if shape else max(
-            max(p[i] for p in points) - min(p[i] for p in points) for i in range(3))
-        bar, scale = show_scale_bar(view, points, *cs.view_basis(direction, up), span)
-        points = list(points) + bar
+    points, scale = draw_frame(view, args, test, particle_bounds, crack_bounds)
     show_text(view, counts_lines(args, state_text, counts,
                                  cracks.GetNumberOfPoints(), source, scale))
     frame_camera(view, points, direction, up, args)

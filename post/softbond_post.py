@@ -561,6 +561,17 @@ def bending_share_stats(cracks, step):
             "mean_shear": by_mode["shear"]}
 
 
+def bending_share_histogram(cracks, step, bins=10):
+    """(edges, counts) of bending_share in [0, 1] (last bin closed) of the
+    broken bonds up to step; None without the column."""
+    if BENDING_SHARE not in cracks:
+        return None
+    keep = (cracks["step"] <= step) & np.isin(cracks["mode"], (
+        MODE_TENSILE, MODE_SHEAR)) & np.isfinite(cracks[BENDING_SHARE])
+    edges = np.arange(bins + 1) / bins  # k / bins: 0.3 is the float 0.3
+    return edges, np.histogram(cracks[BENDING_SHARE][keep], bins=edges)[0]
+
+
 def bending_keys(cracks, peak_step, step_80):
     keys = {}
     for suffix, step in (("peak", peak_step), ("80", step_80)):

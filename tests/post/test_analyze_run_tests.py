@@ -116,6 +116,18 @@ class AnalyzedRuns(unittest.TestCase):
             self.assertIn("bending share at 80 %: mean 0.457",
                           self.results[test].stdout)
 
+    def test_bending_share_csv_is_the_distribution_at_peak_and_80pct(self):
+        path = os.path.join(self.tmp.name, "triaxial", "bending_share.csv")
+        with open(path) as handle:
+            rows = [line.strip().split(",") for line in handle]
+        self.assertEqual(rows[0], ["bin_lo", "bin_hi", "n_peak", "n_80"])
+        # Peak: 0.1, 0.2, 0.6, 0.3; 80 %: also 0.9, 0.7, 0.4. Bins are
+        # [lo, hi), so 0.1 falls in the second bin (0.1-0.2).
+        self.assertEqual([int(r[2]) for r in rows[1:]],
+                         [0, 1, 1, 1, 0, 0, 1, 0, 0, 0])
+        self.assertEqual([int(r[3]) for r in rows[1:]],
+                         [0, 1, 1, 1, 1, 0, 1, 1, 0, 1])
+
     def test_writes_rose_diagrams(self):
         path = os.path.join(self.tmp.name, "triaxial", "crack_rose.png")
         with open(path, "rb") as handle:

@@ -1,7 +1,8 @@
 """Summary of examples/scale/run: summarize.py OUT  (prints SCALE, EFFICIENCY, MEMORY lines).
 
 Reads OUT/<part>/result.txt of the parts that finished; a part that did not
-finish is reported as missing.  Definitions (all times are LIGGGHTS loop times,
+finish (running or stopped) gets a SCALE-PARTIAL line from its log so far, and
+its relaxation loop time, if it got that far, still enters the strong efficiency.  Definitions (all times are LIGGGHTS loop times,
 the sum of the "Loop time" lines of the run, so set-up and bonding are excluded;
 wall_s is the whole process):
   steps_per_s          steps / loop_s
@@ -40,6 +41,20 @@ def load(out, part):
         done[k] = words[words.index(k) + 1] if k in words else "-"
     r["lab"] = done
     return r
+
+
+def relax_seconds(out, part, r):
+    """Loop time of the 2000 relaxation steps: from result.txt, or from the log of an unfinished part."""
+    if r:
+        return r["relax"]
+    log = os.path.join(out, part, "ucs", "log.lammps")
+    if os.path.exists(log):
+        with open(log) as f:
+            for line in f:
+                w = line.split()
+                if line.startswith("Loop time of") and w[8] == "2000":
+                    return float(w[3])
+    return None
 
 
 def partial_line(out, part):
@@ -106,8 +121,8 @@ def main():
     for p in parts:
         print(scale_line(p, res[p]) if res[p] else partial_line(out, p))
     for case, one, two in (("100k", "relax100k-np1", "ucs100k-np2"), ("12k", "ucs12k-np1", "relax12k-np2")):
-        if res[one] and res[two]:
-            t1, t2 = res[one]["relax"], res[two]["relax"]
+        t1, t2 = relax_seconds(out, one, res[one]), relax_seconds(out, two, res[two])
+        if t1 and t2:
             print("EFFICIENCY case=%s kind=strong np1_relax_loop_s=%.2f np2_relax_loop_s=%.2f speedup=%.3f "
                   "efficiency_pct=%.1f" % (case, t1, t2, t1 / t2, 100 * t1 / (2 * t2)))
         else:

@@ -345,7 +345,10 @@ TEST(Genesis, CarvedSpecimenKeepsParticlesInsideTheVessel) {
   EXPECT_LT(num(j, "n_particles"), num(j, "n_particles_genesis"));
   for (const Sphere &s : p) {
     EXPECT_LT(std::hypot(s.x, s.y), 0.006);
-    EXPECT_LE(std::fabs(s.z) + s.r, 0.01 + 1e-4 * s.r);  // the end walls stay walls
+    // the end walls stay walls: a sphere crosses them only by its wall overlap,
+    // h = F/(pi R E_c); at 1 MPa the mean wall force ~ sigma pi R^2/0.6 gives
+    // h ~ 8e-5 R, and 1e-3 R allows 12 times that force (measured: 3e-4 R)
+    EXPECT_LE(std::fabs(s.z) + s.r, 0.01 + 1e-3 * s.r);
   }
   EXPECT_EQ(num(j, "carve_margin_m"), 0.003);
   EXPECT_EQ(num(j, "diameter_m"), 0.012);

@@ -255,7 +255,7 @@ TEST(Genesis, BadOptionsNameOptionValueAndRange) {
       {"--shape cylinder --diameter 0.01 --height 0.02 --seed 1 --porosity-tol 0",
        "--porosity-tol 0 is outside the accepted range (0, 0.05]"},
       {"--shape cylinder --diameter 0.01 --height 0.02 --seed 1 --residual-limit 0",
-       "--residual-limit 0 is outside the accepted range (0, 1e+09]"},
+       "--residual-limit 0 is outside the accepted range (0, 1e+15]"},
   };
   int k = 0;
   for (const Case &c : cases) {

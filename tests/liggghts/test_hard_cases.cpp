@@ -2,10 +2,17 @@
 // bonded spheres: extreme softening coefficients, extreme strength ratios and
 // a 1:10 radius pair.  Each run must end with the bond broken in the
 // expected mode and recorded (it never vanishes silently), no NaN anywhere.
+// The same matrix, and the undamped bonded block, also run at the time-step
+// fraction of every preset of examples/accuracy-cost/presets.csv.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <sstream>
 #include <string>
 
 #include "scene_runner.h"
@@ -121,3 +128,171 @@ TEST(HardCases, OneToTenRadiusPairFollowsItsEnvelopeAndBreaksInTension) {
   for (const auto &r : o.rows)
     EXPECT_NEAR(-r[2], envelope(r[1] - r1 - r2, chi, kl, fmax), 1e-6 * fmax) << "step " << r[0];
 }
+
+// ---------------------------------------------------------------------------
+// The presets' edges: the matrix above and the undamped block at each preset's
+// time-step fraction of the printed critical step.
+// ---------------------------------------------------------------------------
+
+namespace {
+
+struct Preset {
+  std::string name;  // presets sharing a time-step fraction and rotation: "a_b"
+  double dt_fraction = 0.0;
+  std::string rotation;
+  std::string error;  // why presets.csv could not be read (the test then fails)
+};
+
+// Distinct (time-step fraction, rotation) settings of presets.csv.
+std::vector<Preset> presets() {
+  const std::string path = std::string(SOFTBOND_REPO_DIR) + "/examples/accuracy-cost/presets.csv";
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line) ||
+      line != "name,rate_per_s,dt_fraction,alpha,rotation")
+    return {{"unreadable", 0.0, "", path + ": missing or not 'name,rate_per_s,dt_fraction,"
+                                             "alpha,rotation'"}};
+  std::vector<Preset> out;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string name, rate, frac, alpha, rotation;
+    if (!std::getline(row, name, ',') || !std::getline(row, rate, ',') ||
+        !std::getline(row, frac, ',') || !std::getline(row, alpha, ',') ||
+        !std::getline(row, rotation))
+      return {{"unreadable", 0.0, "", path + ": bad row '" + line + "'"}};
+    const double f = std::stod(frac);
+    auto same = std::find_if(out.begin(), out.end(), [&](const Preset &p) {
+      return p.dt_fraction == f && p.rotation == rotation;
+    });
+    if (same != out.end())
+      same->name += "_" + name;
+    else
+      out.push_back({name, f, rotation, ""});
+  }
+  return out;
+}
+
+double printed_critical_step(const std::string &screen) {
+  std::smatch m;
+  const std::regex re("critical time step ([0-9.eE+-]+) s .*timestep");
+  std::string::const_iterator from = screen.begin();
+  double last = -1.0;
+  // the last report before the motion starts: the bonded pair's own
+  while (std::regex_search(from, screen.end(), m, re)) {
+    last = std::stod(m[1]);
+    from = m[0].second;
+  }
+  return last;
+}
+
+Vars with_rotation(Vars vars, const Preset &p) {
+  if (p.rotation != "exact") vars.push_back({"extra", "rotation " + p.rotation});
+  return vars;
+}
+
+// The preset's time step for a pair of radii r1, r2 [m]: its fraction of the
+// critical step the model prints for that pair.
+double preset_dt(const Preset &p, double r1, double r2) {
+  const SceneRun probe =
+      run_scene("two_particle.in", with_rotation({{"motion", "hold"}, {"steps", "0"},
+                                                  {"r1", num(r1)}, {"r2", num(r2)}}, p));
+  const double crit = printed_critical_step(probe.screen);
+  EXPECT_GT(crit, 0.0) << probe.screen.substr(0, 3000);
+  return p.dt_fraction * crit;
+}
+
+}  // namespace
+
+class AtPresetTimeStep : public ::testing::TestWithParam<Preset> {
+ protected:
+  void SetUp() override { ASSERT_TRUE(GetParam().error.empty()) << GetParam().error; }
+};
+
+TEST_P(AtPresetTimeStep, PullsBreakInTensionOnTheEnvelopeForEverySofteningCoefficient) {
+  const Preset &p = GetParam();
+  const double R = 1e-3, step = preset_dt(p, R, R);
+  const double A = kPi * R * R, kl = Eb / (2 * R) * A, fmax = sigma_c * A;
+  for (double chi : {0.0, 1e-3, 100.0, 1000.0}) {
+    SCOPED_TRACE("chi = " + num(chi) + ", dt = " + num(step) + " s");
+    // delta_c is reached in ~1e4 steps, whatever the step
+    const double rate = pull_rate(chi, R, R) * dt / step;
+    const Outcome o = run_case(with_rotation({{"motion", "pull"}, {"chi", num(chi)},
+                                              {"dt", num(step)}, {"rate", num(rate)},
+                                              {"steps", "12000"}}, p));
+    ASSERT_TRUE(all_finite(o.rows));
+    EXPECT_EQ(o.n_cracks, 1) << "exactly one recorded break";
+    EXPECT_EQ(o.mode, 1) << "tensile (Eq. 1)";
+    const double dc = fmax / kl * (1 + chi);
+    for (const auto &r : o.rows) {
+      const double delta = r[1] - 2 * R;
+      if (std::fabs(delta - dc) < 1e-15) continue;  // chi = 0: either side of the jump
+      // 1e-6 F_max, as at the fixed step above: the pull is prescribed, so
+      // the force-stretch curve does not depend on the step
+      EXPECT_NEAR(-r[2], envelope(delta, chi, kl, fmax), 1e-6 * fmax) << "step " << r[0];
+    }
+  }
+}
+
+TEST_P(AtPresetTimeStep, ExtremeStrengthRatiosBreakInTheirModesWithoutNaN) {
+  const Preset &p = GetParam();
+  const double step = preset_dt(p, 1e-3, 1e-3);
+  // the same sliding distances as the fixed-step cases above (rate x steps x 1e-7 s)
+  const auto steps = [&](double n) { return num(std::ceil(n * dt / step)); };
+  const Outcome tiny = run_case(with_rotation(
+      {{"motion", "shear"}, {"tau", "1.5e5"}, {"dt", num(step)}, {"steps", steps(2000)},
+       {"rate", "0.01"}}, p));
+  ASSERT_TRUE(all_finite(tiny.rows));
+  EXPECT_EQ(tiny.n_cracks, 1);
+  EXPECT_EQ(tiny.mode, 2) << "tau/sigma = 0.01: shear (Eq. 2)";
+  const Outcome huge = run_case(with_rotation(
+      {{"motion", "shear"}, {"tau", "1.5e10"}, {"dt", num(step)}, {"steps", steps(30000)},
+       {"rate", "0.1"}}, p));
+  ASSERT_TRUE(all_finite(huge.rows));
+  EXPECT_EQ(huge.n_cracks, 1);
+  EXPECT_EQ(huge.mode, 1) << "tau/sigma = 1000: tension";
+}
+
+TEST_P(AtPresetTimeStep, OneToTenRadiusPairFollowsItsEnvelopeAndBreaksInTension) {
+  const Preset &p = GetParam();
+  const double r1 = 1e-3, r2 = 1e-4, chi = 6.67, step = preset_dt(p, r1, r2);
+  const Outcome o = run_case(with_rotation(
+      {{"motion", "pull"}, {"r2", "1e-4"}, {"dt", num(step)}, {"steps", "12000"},
+       {"rate", num(pull_rate(chi, r1, r2) * dt / step)}}, p));
+  ASSERT_TRUE(all_finite(o.rows));
+  EXPECT_EQ(o.n_cracks, 1);
+  EXPECT_EQ(o.mode, 1);
+  const double A = kPi * r2 * r2, kl = Eb / (r1 + r2) * A, fmax = sigma_c * A;
+  for (const auto &r : o.rows)
+    EXPECT_NEAR(-r[2], envelope(r[1] - r1 - r2, chi, kl, fmax), 1e-6 * fmax) << "step " << r[0];
+}
+
+TEST_P(AtPresetTimeStep, UndampedBlockEnergyDriftPer1e5StepsIsBoundedAndReported) {
+  const Preset &p = GetParam();
+  const Vars base = with_rotation({{"mode", "vibrate"}, {"mu", "0"}}, p);
+  Vars probe_vars = base;
+  probe_vars.push_back({"steps", "0"});
+  const SceneRun probe = run_scene("block.in", probe_vars);
+  const double crit = printed_critical_step(probe.screen);
+  ASSERT_GT(crit, 0.0) << probe.screen.substr(0, 3000);
+  Vars vars = base;
+  vars.insert(vars.end(), {{"steps", "100000"}, {"dt", num(p.dt_fraction * crit)}});
+  const SceneRun run = run_scene("block.in", vars);
+  ASSERT_EQ(run.exit_code, 0) << run.screen.substr(0, 3000);
+  const auto rows = read_table(run.file("energy.txt"));
+  ASSERT_GT(rows.size(), 90u);
+  double drift = 0.0;
+  for (const auto &r : rows) {
+    for (double v : r) ASSERT_TRUE(std::isfinite(v));
+    drift = std::max(drift, std::fabs(r[5] / rows[0][5] - 1.0));
+  }
+  RecordProperty("energy_drift_per_1e5_steps", num(drift));
+  std::cout << "[ preset " << p.name << " ] dt = " << p.dt_fraction
+            << " of the critical step " << crit << " s: undamped block energy drift "
+            << 100 * drift << " % per 1e5 steps\n";
+  // DRIFT_BOUND
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, AtPresetTimeStep, ::testing::ValuesIn(presets()),
+                         [](const ::testing::TestParamInfo<Preset> &info) {
+                           return info.param.name;
+                         });

@@ -91,4 +91,4 @@ target_link_libraries(liggghts-softbond PRIVATE ${LIGGGHTS_LIBRARY} MPI::MPI_CXX
 
 add_subdirectory(tests/liggghts)
 add_subdirectory(tests/post)
-add_subdirectory(tests/examples)
+add_subdirectory(tests/study)

@@ -6,7 +6,9 @@ as a difference in percentage points.  The scatter beside every error is the
 half range of the same quantity over the noise floor (3 genesis seeds x 2
 bond-strength seeds at the reference), in the same unit; an error whose size is
 below it is marked "n.s." (not significant).  Speed-ups are CPU-time ratios
-(wall times on a loaded machine are upper bounds).
+(wall times on a loaded machine are upper bounds); "steps ratio" is the
+reference's step count over the setting's, the load-independent part of the cost
+on the same specimen.
 """
 
 import math
@@ -132,7 +134,7 @@ def fmt(v, spec="%.4g"):
 def knob_table(rows, knob, values, refv, tests):
     lines = ["### %s" % KNOB_TITLES.get(knob, knob), ""]
     head = ["setting", "test"] + ["%s (%s)" % (q[1], q[2]) for q in QUANTITIES] + \
-        ["dt/crit", "steps", "CPU s", "wall s", "RSS MB", "speed-up (CPU)"]
+        ["dt/crit", "steps", "CPU s", "wall s", "RSS MB", "steps ratio", "speed-up (CPU)"]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for test in tests:
         ref = reference(rows, test)
@@ -140,7 +142,7 @@ def knob_table(rows, knob, values, refv, tests):
             continue
         sc = {q[0]: scatter(rows, test, q[0], q[2])[0] for q in QUANTITIES}
         cells = ["scatter", test] + [fmt(sc[q[0]], "±%.2f") if test in q[3] else ""
-                                     for q in QUANTITIES] + ["", "", "", "", "", ""]
+                                     for q in QUANTITIES] + [""] * 7
         lines.append("| " + " | ".join(cells) + " |")
         for v in values:
             r = ref if v == refv else find(rows, knob, v, test)
@@ -153,10 +155,12 @@ def knob_table(rows, knob, values, refv, tests):
             errs = [fmt_err(error(r[q[0]], ref[q[0]], q[2]), sc[q[0]]) if test in q[3] else ""
                     for q in QUANTITIES]
             speed = ref["cpu_s"] / r["cpu_s"] if r["cpu_s"] else None
+            steps = ref["steps"] / r["steps"] if r["steps"] else None
             lines.append("| " + " | ".join(
                 [name, test] + errs + [fmt(r["dt_fraction"], "%.3f"), fmt(r["steps"], "%d"),
                                        fmt(r["cpu_s"], "%.0f"), fmt(r["wall_s"], "%.0f"),
-                                       fmt(r["rss_mb"], "%.0f"), fmt(speed, "%.2f")]) + " |")
+                                       fmt(r["rss_mb"], "%.0f"), fmt(steps, "%.2f"),
+                                       fmt(speed, "%.2f")]) + " |")
     lines.append("")
     return lines
 
@@ -247,6 +251,7 @@ def plot(rows, col, label, unit, test, knobs, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker  # noqa: F401
     ref = reference(rows, test)
     if ref is None or not ref["done"] or ref[col] is None:
         return False
@@ -272,23 +277,26 @@ def plot(rows, col, label, unit, test, knobs, path):
     pts.append((ref["cpu_s"], 0.0))
     front = pareto(pts)
     ax.plot([p[0] for p in front], [p[1] for p in front], "k--", lw=1, zorder=2,
-            label="Pareto front")
+            drawstyle="steps-post", label="Pareto front (cheapest for its error)")
     if sc is not None:
         ax.axhspan(0, sc, color="0.85", zorder=1, label="seed scatter (n = %d)" % n)
     ax.set_xscale("log")
+    ax.xaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 1.5, 2.0, 3.0, 5.0, 7.0)))
+    ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: "%g" % v))
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("CPU time of the %s test [s]" % test.upper())
     ax.set_ylabel("|error| of %s against the reference [%s]"
                   % (label, "percentage points" if unit == "pp" else "%"))
     ax.set_title("%s %s: error against cost, one knob at a time" % (test.upper(), label))
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return True
 
 
-PLOTS = [("ucs", "strength_mpa", "UCS"), ("uts", "strength_mpa", "UTS"),
+PLOTS = [("ucs", "strength_mpa", "strength"), ("uts", "strength_mpa", "strength"),
          ("ucs", "young_gpa", "E"), ("ucs", "poisson", "nu"),
          ("ucs", "peak_strain", "peak strain"), ("ucs", "eta_sc_pct", "eta_sc"),
          ("ucs", "cracks_80", "crack count")]

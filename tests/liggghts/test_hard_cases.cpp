@@ -143,6 +143,10 @@ struct Preset {
   std::string error;  // why presets.csv could not be read (the test then fails)
 };
 
+void PrintTo(const Preset &p, std::ostream *os) {
+  *os << p.name << " (dt fraction " << p.dt_fraction << ", rotation " << p.rotation << ")";
+}
+
 // Distinct (time-step fraction, rotation) settings of presets.csv.
 std::vector<Preset> presets() {
   const std::string path = std::string(SOFTBOND_REPO_DIR) + "/examples/accuracy-cost/presets.csv";
@@ -183,6 +187,14 @@ double printed_critical_step(const std::string &screen) {
     from = m[0].second;
   }
   return last;
+}
+
+// Undamped block energy drift per 1e5 steps [-] measured at the presets'
+// time-step fractions (exact rotation, Release build, 2026-12-15).
+double measured_block_drift(double dt_fraction) {
+  if (dt_fraction == 0.46) return 0.0121285;
+  if (dt_fraction == 0.7) return 0.121426;
+  return -1.0;
 }
 
 Vars with_rotation(Vars vars, const Preset &p) {
@@ -289,7 +301,15 @@ TEST_P(AtPresetTimeStep, UndampedBlockEnergyDriftPer1e5StepsIsBoundedAndReported
   std::cout << "[ preset " << p.name << " ] dt = " << p.dt_fraction
             << " of the critical step " << crit << " s: undamped block energy drift "
             << 100 * drift << " % per 1e5 steps\n";
-  // DRIFT_BOUND
+  // Bounded at 1.25 x the drift measured at this fraction (deterministic on one
+  // rank; the 25 % leave room for a compiler's different rounding order over
+  // 1e5 steps of 500 spheres).  The drift grows steeply with the step: the
+  // incremental shear and bending springs are not exactly energy conserving.
+  const double measured = measured_block_drift(p.dt_fraction);
+  ASSERT_GT(measured, 0.0) << "no measured drift for the time-step fraction " << p.dt_fraction
+                           << ": run this test, then add the printed drift to "
+                              "measured_block_drift()";
+  EXPECT_LT(drift, 1.25 * measured);
 }
 
 INSTANTIATE_TEST_SUITE_P(Presets, AtPresetTimeStep, ::testing::ValuesIn(presets()),

@@ -179,7 +179,8 @@ def preset_table(rows, mod):
              "floor's (D/d = 8 specimen, above).", ""]
     pub = pair_cost(rows, "preset", "publication")
     head = ["preset", "rate [1/s]", "dt / critical", "alpha", "UCS MPa", "UTS MPa",
-            "UCS err %", "UTS err %", "CPU s (pair)", "wall s (pair)", "speed-up (CPU)"]
+            "UCS err %", "UTS err %", "steps (pair)", "CPU s (pair)", "wall s (pair)",
+            "speed-up (CPU)"]
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     sc_c = scatter(rows, "ucs", "strength_mpa", "%")[0]
     sc_t = scatter(rows, "uts", "strength_mpa", "%")[0]
@@ -193,13 +194,15 @@ def preset_table(rows, mod):
                                                                   p["alpha"]))
             continue
         frac = find(rows, knob, name, "ucs")["dt_fraction"]
+        steps = find(rows, knob, name, "ucs")["steps"] + find(rows, knob, name, "uts")["steps"]
         ec = error(c, pub[0], "%") if pub[0] else None
         et = error(t, pub[1], "%") if pub[1] else None
         speed = pub[2] / cpu if pub[2] else None
         lines.append("| " + " | ".join([
             name if knob == "preset" else "(%s)" % name, "%g" % p["rate"], fmt(frac, "%.3f"),
             "%g" % p["alpha"], fmt(c, "%.2f"), fmt(t, "%.3f"), fmt_err(ec, sc_c),
-            fmt_err(et, sc_t), fmt(cpu, "%.0f"), fmt(wall, "%.0f"), fmt(speed, "%.2f")]) + " |")
+            fmt_err(et, sc_t), "%d" % steps, fmt(cpu, "%.0f"), fmt(wall, "%.0f"),
+            fmt(speed, "%.2f")]) + " |")
     lines.append("")
     return lines
 
@@ -272,7 +275,8 @@ def plot(rows, col, label, unit, test, knobs, path):
         ax.scatter(xs, ys, marker=MARKERS.get(knob, "o"), s=46, label=knob, zorder=3)
         for x, y, t in zip(xs, ys, names):
             ax.annotate(t, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
-        pts += list(zip(xs, ys))
+        if knob != "resolution":  # another specimen: its "error" is the size effect
+            pts += list(zip(xs, ys))
     ax.scatter([ref["cpu_s"]], [0.0], marker="*", s=160, color="k", label="reference", zorder=4)
     pts.append((ref["cpu_s"], 0.0))
     front = pareto(pts)

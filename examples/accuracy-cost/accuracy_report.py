@@ -260,7 +260,7 @@ def plot(rows, col, label, unit, test, knobs, path):
         return False
     sc, n = scatter(rows, test, col, unit)
     fig, ax = plt.subplots(figsize=(7, 4.6))
-    pts = []
+    pts, shown = [], []
     for knob in knobs:
         xs, ys, names = [], [], []
         for r in rows:
@@ -277,6 +277,7 @@ def plot(rows, col, label, unit, test, knobs, path):
             ax.annotate(t, (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
         if knob != "resolution":  # another specimen: its "error" is the size effect
             pts += list(zip(xs, ys))
+        shown += ys
     ax.scatter([ref["cpu_s"]], [0.0], marker="*", s=160, color="k", label="reference", zorder=4)
     pts.append((ref["cpu_s"], 0.0))
     front = pareto(pts)
@@ -284,6 +285,12 @@ def plot(rows, col, label, unit, test, knobs, path):
             drawstyle="steps-post", label="Pareto front (cheapest for its error)")
     if sc is not None:
         ax.axhspan(0, sc, color="0.85", zorder=1, label="seed scatter (n = %d)" % n)
+    top = max(shown + [sc or 0.0])
+    if top < 1e-9:
+        top = 1.0
+        ax.text(0.5, 0.5, "every setting equals the reference", transform=ax.transAxes,
+                ha="center", fontsize=10)
+    ax.set_ylim(-0.03 * top, 1.15 * top)
     ax.set_xscale("log")
     ax.xaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 1.5, 2.0, 3.0, 5.0, 7.0)))
     ax.xaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: "%g" % v))

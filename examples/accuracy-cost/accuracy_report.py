@@ -152,8 +152,8 @@ def knob_table(rows, knob, values, refv, tests):
             if not r["done"]:
                 lines.append("| %s | %s | %s |" % (name, test, r["stop_reason"]))
                 continue
-            errs = [fmt_err(error(r[q[0]], ref[q[0]], q[2]), sc[q[0]]) if test in q[3] else ""
-                    for q in QUANTITIES]
+            errs = [("0" if v == refv else fmt_err(error(r[q[0]], ref[q[0]], q[2]), sc[q[0]]))
+                    if test in q[3] else "" for q in QUANTITIES]
             speed = ref["cpu_s"] / r["cpu_s"] if r["cpu_s"] else None
             steps = ref["steps"] / r["steps"] if r["steps"] else None
             lines.append("| " + " | ".join(

@@ -1,0 +1,193 @@
+// What a user of the lab scenes and examples/berea/run-quick sees when a run
+// goes wrong or is configured by presets and material snippets, all with the
+// documented `-log none -screen /dev/null`:
+//  * a missing required -var, an unknown preset or a missing material file
+//    stops with a non-zero exit code and a message on stderr naming it (and
+//    in OUTDIR/log.lammps once the log is open);
+//  * a test stopped by its step budget reports no strength (stop.json
+//    reached_peak false, peak_stress_pa null) and says so on stderr, while
+//    the progress lines reach stderr;
+//  * presets and material snippets set the recorded parameters, and an
+//    explicit -var wins over both;
+//  * run-quick refuses an unknown PRESET and a missing MATERIAL.
+// Runs are a few hundred steps of the tiny cylinder of the other lab tests.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "scene_runner.h"
+
+using softbond_test::read_text;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kRepo = SOFTBOND_REPO_DIR;
+const std::string kLab = kRepo + "/examples/lab";
+
+struct LabRun {
+  int exit_code = -1;
+  std::string dir, out, err;
+};
+
+std::string fresh_dir(const std::string &name) {
+  const fs::path d = fs::path(SOFTBOND_TEST_WORK_DIR) / ("LabDriver." + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+// liggghts-softbond -in examples/lab/in.<scene> ARGS -log none -screen /dev/null
+LabRun scene(const std::string &name, const std::string &test, const std::string &args) {
+  LabRun r;
+  r.dir = fresh_dir(name);
+  const std::string cmd = "cd '" + r.dir + "' && " + softbond_test::softbond_executable() +
+                          " -in " + kLab + "/in." + test + " " + args +
+                          " -log none -screen /dev/null > stdout.txt 2> stderr.txt";
+  const int st = std::system(cmd.c_str());
+  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = read_text(r.dir + "/stdout.txt");
+  r.err = read_text(r.dir + "/stderr.txt");
+  return r;
+}
+
+std::string tiny_sample() {
+  static std::string dir;
+  if (!dir.empty()) return dir;
+  dir = std::string(SOFTBOND_TEST_WORK_DIR) + "/LabDriver.sample-" + std::to_string(::getpid());
+  fs::remove_all(dir);
+  const std::string cmd = "/usr/bin/python3 " + kRepo +
+                          "/examples/genesis/make-sample --shape cylinder --diameter 0.012 "
+                          "--height 0.024 --seed 3 --out " + dir + " --exe " +
+                          softbond_test::softbond_executable() + " > " + dir + ".log 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir + ".log");
+  return dir;
+}
+
+std::string base_args(const std::string &outdir) {
+  return "-var labdir " + kLab + " -var sampledir " + tiny_sample() + " -var outdir " + outdir +
+         " -var D0 0.012";
+}
+
+double json_number(const std::string &text, const std::string &key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\"\\s*:\\s*([-+0-9.eE]+)");
+  return std::regex_search(text, m, re) ? std::stod(m[1]) : NAN;
+}
+
+bool has(const std::string &text, const std::string &part) {
+  return text.find(part) != std::string::npos;
+}
+
+}  // namespace
+
+// The example: no -var labdir.  LIGGGHTS 3.8 names no variable in
+// "Substitution for illegal variable"; the scene's lab-check line does.
+TEST(LabDriver, MissingLabdirIsNamedOnStderrAndInTheLog) {
+  const LabRun r = scene("nolabdir", "ucs", "-var sampledir . -var outdir out");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err, "ERROR")) << r.err;
+  EXPECT_TRUE(has(r.err, "-var labdir DIR")) << r.err;
+  EXPECT_TRUE(has(read_text(r.dir + "/out/log.lammps"), "Substitution for illegal variable"));
+}
+
+TEST(LabDriver, MissingOutdirAndSampledirAreNamedOnStderr) {
+  for (const char *test : {"ucs", "uts", "triaxial", "extension", "brazilian"}) {
+    const LabRun a = scene(std::string("nooutdir-") + test, test, "-var labdir " + kLab);
+    EXPECT_NE(a.exit_code, 0) << test;
+    EXPECT_TRUE(has(a.err, "-var outdir DIR")) << test << ": " << a.err;
+    const LabRun b = scene(std::string("nosampledir-") + test, test,
+                        "-var labdir " + kLab + " -var outdir out");
+    EXPECT_NE(b.exit_code, 0) << test;
+    EXPECT_TRUE(has(b.err, "-var sampledir DIR")) << test << ": " << b.err;
+  }
+}
+
+TEST(LabDriver, UnknownPresetStopsWithTheAcceptedOnes) {
+  const LabRun r = scene("badpreset", "uts", base_args("out") + " -var preset turbo");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err, "preset turbo: accepted presets are fast, standard, publication")) << r.err;
+}
+
+TEST(LabDriver, MissingMaterialFileStopsNamingIt) {
+  const LabRun r = scene("nomaterial", "ucs", base_args("out") + " -var material no-such-file.in");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err, "Cannot open input script no-such-file.in")) << r.err;
+  EXPECT_TRUE(has(read_text(r.dir + "/out/log.lammps"), "no-such-file.in"));
+}
+
+// 600 loading steps are far before the peak: the step budget stops the run,
+// stop.json gives the reason and no strength, stderr says so; with progsec
+// 1e-9 every clock read prints a progress line.
+TEST(LabDriver, StepBudgetStopReportsNoStrengthAndProgressReachesStderr) {
+  const LabRun r = scene("budget", "ucs", base_args("out") + " -var maxsteps 600 -var progsec 1e-9");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string stop = read_text(r.dir + "/out/stop.json");
+  EXPECT_TRUE(has(stop, "\"reason\": \"step_budget\"")) << stop;
+  EXPECT_TRUE(has(stop, "\"reached_peak\": false")) << stop;
+  EXPECT_TRUE(has(stop, "\"peak_stress_pa\": null")) << stop;
+  EXPECT_TRUE(has(stop, "\"post80\": null")) << stop;
+  EXPECT_EQ(json_number(stop, "final_step"), 600.0);
+  EXPECT_TRUE(has(r.err, "in.ucs: stopped by step_budget at step 600")) << r.err;
+  EXPECT_TRUE(has(r.err, "no strength")) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("in\\.ucs: step \\d+ .*steps/s.*ETA <= \\d+ s")))
+      << r.err;
+  // plain CSV: the header line, then numbers only
+  std::ifstream csv(r.dir + "/out/stress_strain.csv");
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "step,time_s,strain_axial,stress_axial_pa,strain_lateral,n_tensile,n_shear");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    EXPECT_TRUE(std::regex_match(line, std::regex("[-+0-9.eE,]+"))) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 3);  // every 200 steps
+  for (const char *f : {"peak_particles.vtk", "stop_particles.vtk", "peak_cracks.vtp",
+                        "stop_cracks.vtp"})
+    EXPECT_TRUE(fs::exists(r.dir + "/out/frames/" + f)) << f;
+}
+
+// Preset fast: rate 8, dtfac 0.9; the material snippet sets sigma and chi;
+// -var chi wins over the snippet and -var rate over the preset.
+TEST(LabDriver, PresetAndMaterialSnippetSetParametersAndVarWins) {
+  const std::string dir = fresh_dir("snippet-file");
+  {
+    std::ofstream f(dir + "/mat.in");
+    f << "variable sigma index 21e6\nvariable chi index 50\n";
+  }
+  const LabRun a = scene("preset", "uts", base_args("out") + " -var maxsteps 200 -var preset fast -var material " +
+                                            dir + "/mat.in -var chi 12");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const std::string tj = read_text(a.dir + "/out/test.json");
+  EXPECT_EQ(json_number(tj, "strain_rate_per_s"), 8.0) << tj;
+  EXPECT_EQ(json_number(tj, "dtfac"), 0.9) << tj;
+  EXPECT_EQ(json_number(tj, "sigma_pa"), 21e6) << tj;
+  EXPECT_EQ(json_number(tj, "chi"), 12.0) << tj;
+  // max strain from the material: 3 sigma (1 + chi) / Eb = 3 * 21e6 * 13 / 20e9
+  EXPECT_NEAR(json_number(tj, "max_strain"), 3 * 21e6 * 13 / 20e9, 1e-12) << tj;
+  const LabRun b = scene("preset-rate", "uts", base_args("out") + " -var maxsteps 200 -var preset fast -var rate 3");
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(json_number(read_text(b.dir + "/out/test.json"), "strain_rate_per_s"), 3.0);
+}
+
+TEST(LabDriver, RunQuickRefusesUnknownPresetAndMissingMaterial) {
+  const std::string dir = fresh_dir("run-quick");
+  const std::string base = "cd '" + dir + "' && OUT='" + dir + "/out' EXE='" +
+                           softbond_test::softbond_executable() + "' ";
+  const std::string q = kRepo + "/examples/berea/run-quick > out.txt 2> err.txt";
+  int st = std::system((base + "PRESET=turbo " + q).c_str());
+  EXPECT_EQ(WEXITSTATUS(st), 2);
+  EXPECT_TRUE(has(read_text(dir + "/err.txt"), "unknown PRESET 'turbo'; accepted: fast standard publication"));
+  st = std::system((base + "MATERIAL=/no/such.in " + q).c_str());
+  EXPECT_EQ(WEXITSTATUS(st), 2);
+  EXPECT_TRUE(has(read_text(dir + "/err.txt"), "MATERIAL file '/no/such.in' not found"));
+}

@@ -1,11 +1,22 @@
 // CI-sized lab tests (examples/lab/in.ucs, in.uts): a tiny bonded cylinder
-// (D = 12 mm, H = 24 mm, ~320 particles, made once per suite with
-// examples/genesis/make-sample) is compressed between moving platens and
-// pulled by gripped ends.  Each scene must run end to end, stop itself at
-// 80 % of the peak past the peak, and post/analyze-run must produce a
-// summary.json with a positive strength.  A short compression on 2 MPI ranks
-// must reproduce 1 rank (both read the same sample.data, so atom IDs and
-// bond strengths match).
+// (D = 12 mm, H = 24 mm, 322 particles; tests/liggghts/data/lab-tiny-cylinder,
+// made by examples/genesis/make-sample --seed 3 and committed, so that a
+// change of genesis does not move the pinned values) is compressed between
+// moving platens and pulled by gripped ends.  Each scene must run end to end,
+// stop itself at 80 % of the peak past the peak, write its peak and stop
+// frames, and reproduce the pinned strengths; post/analyze-run must produce
+// a summary.json.  At chi = 100 the material-derived hard stop lets direct
+// tension reach its peak and 80 % post-peak.  A short compression on 2 MPI
+// ranks must reproduce 1 rank (both read the same sample.data, so atom IDs
+// and bond strengths match).
+//
+// Pinned values: measured serially on this sample at rate 5 /s (serial runs
+// are bitwise reproducible).  The tolerance is 2 % for strengths and moduli:
+// the bond kernel may be rewritten for speed with results within 0.5 %, and
+// a strength moved by more than 2 % is a change of the model, not round-off.
+// Peak strains get 3 %: the peak is located at a check every 200 steps
+// (6e-5 of strain in compression, 1.2e-5 in tension, 1-1.5 % of the peak
+// strain).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -79,18 +90,7 @@ class LabTest : public ::testing::Test {
   static std::string sample_dir_;
 
   static void SetUpTestSuite() {
-    // One sample per process: ctest runs each test in its own process,
-    // possibly in parallel (ctest -j), so the directory is per PID.
-    sample_dir_ = std::string(SOFTBOND_TEST_WORK_DIR) + "/lab-tiny-sample-" +
-                  std::to_string(::getpid());
-    fs::remove_all(sample_dir_);
-    fs::create_directories(SOFTBOND_TEST_WORK_DIR);
-    std::ostringstream cmd;
-    cmd << kRepo << "/examples/genesis/make-sample --shape cylinder --diameter " << kDiameter
-        << " --height " << kHeight << " --seed 3 --out " << sample_dir_ << " --exe "
-        << softbond_test::softbond_executable() << " > " << sample_dir_ << ".log 2>&1";
-    const int status = std::system(cmd.str().c_str());
-    ASSERT_EQ(status, 0) << "make-sample failed: " << read_text(sample_dir_ + ".log");
+    sample_dir_ = kRepo + "/tests/liggghts/data/lab-tiny-cylinder";
   }
 
   // Runs examples/lab/in.<test> with outputs in RUN/out.
@@ -140,6 +140,26 @@ class LabTest : public ::testing::Test {
     EXPECT_TRUE(fs::exists(run.file("out/cracks.csv")));
     EXPECT_TRUE(fs::exists(run.file("out/cracks.pvd")));
     EXPECT_TRUE(fs::exists(run.file("out/particles")));
+    // frames at the peak check, the 80 % post-peak check (= the stop) and the stop
+    EXPECT_NE(stop.find("\"reached_peak\": true"), std::string::npos) << stop;
+    EXPECT_EQ(json_number(stop, "peak_step"), c.step[ipk]);
+    EXPECT_EQ(json_number(stop, "final_step"), c.step.back());
+    const std::regex frames("\"frames\": \\{\"peak\": (\\d+), \"peak_particles\": (\\d+), "
+                            "\"post80\": (\\d+), \"stop\": (\\d+)\\}");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(stop, m, frames)) << stop;
+    EXPECT_EQ(std::stod(m[1]), c.step[ipk]);
+    EXPECT_LE(std::stod(m[2]), c.step[ipk]);
+    EXPECT_EQ(std::stod(m[3]), c.step.back());
+    EXPECT_EQ(std::stod(m[4]), c.step.back());
+    for (const char *f : {"peak_particles.vtk", "peak_cracks.vtp", "stop_particles.vtk",
+                          "stop_cracks.vtp"})
+      EXPECT_TRUE(fs::exists(run.file(std::string("out/frames/") + f))) << f;
+    // the stop crack frame holds every crack of the table
+    const std::string vtp = read_text(run.file("out/frames/stop_cracks.vtp"));
+    const int ncracks = int(c.tensile.back() + c.shear.back());
+    EXPECT_NE(vtp.find("NumberOfPoints=\"" + std::to_string(ncracks) + "\""), std::string::npos)
+        << ncracks << " cracks";
   }
 };
 std::string LabTest::sample_dir_;
@@ -147,10 +167,14 @@ std::string LabTest::sample_dir_;
 TEST_F(LabTest, UcsStopsAtEightyPercentPostPeakAndAnalyzes) {
   const SceneRun run = lab("ucs", {{"rate", "5"}});
   expect_stopped_at_80_percent(run, "ucs");
+  const std::string stop = read_text(run.file("out/stop.json"));
+  std::printf("[ lab pin ] ucs peak %.12g Pa at strain %.12g\n", json_number(stop, "peak_stress_pa"),
+              json_number(stop, "peak_strain"));
+  EXPECT_NEAR(json_number(stop, "peak_stress_pa") / 47425560.79, 1.0, 0.02) << stop;
+  EXPECT_NEAR(json_number(stop, "peak_strain") / 0.006904268, 1.0, 0.03) << stop;
   const std::string summary = analyze(run);
   const double ucs = json_number(summary, "ucs_mpa");
-  EXPECT_GT(ucs, 0.0) << summary;
-  EXPECT_LT(ucs, 500.0) << summary;
+  EXPECT_NEAR(ucs, json_number(stop, "peak_stress_pa") / 1e6, 1e-9 * ucs) << summary;
   EXPECT_NE(summary.find("\"reached_80_post_peak\": true"), std::string::npos) << summary;
   // Compression: the shell bulges, so nu > 0 (analyze-run's sign rule).
   EXPECT_GT(json_number(summary, "poisson"), 0.0) << summary;
@@ -162,13 +186,32 @@ TEST_F(LabTest, UtsStopsAtEightyPercentPostPeakAndAnalyzes) {
   expect_stopped_at_80_percent(run, "uts");
   const std::string summary = analyze(run);
   const double uts = json_number(summary, "uts_mpa");
-  EXPECT_GT(uts, 0.0) << summary;
-  EXPECT_LT(uts, 100.0) << summary;
+  const std::string stop = read_text(run.file("out/stop.json"));
+  std::printf("[ lab pin ] uts peak %.12g Pa at strain %.12g, E %.12g GPa\n",
+              json_number(stop, "peak_stress_pa"), json_number(stop, "peak_strain"),
+              json_number(summary, "young_gpa"));
+  EXPECT_NEAR(uts / 7.22678475743597, 1.0, 0.02) << summary;
+  EXPECT_NEAR(json_number(stop, "peak_strain") / 0.00199860378, 1.0, 0.03) << stop;
+  EXPECT_NEAR(json_number(summary, "young_gpa") / 5.89806497331567, 1.0, 0.02) << summary;
   EXPECT_NE(summary.find("\"reached_80_post_peak\": true"), std::string::npos) << summary;
   // Tension: grips hold their z speed, so the strain is exactly 2 v t / L0.
   const std::string tj = read_text(run.file("out/test.json"));
   EXPECT_GT(json_number(tj, "n_grip_bottom"), 10.0);
   EXPECT_GT(json_number(tj, "n_grip_top"), 10.0);
+}
+
+// The example on the tiny specimen: chi = 100, tau = 150 MPa.  The old
+// fixed hard stop at 1 % strain stopped before the peak (at 15.7 MPa here);
+// the hard stop from the material, 3 sigma (1 + chi) / Eb = 0.227, lets the
+// test reach its peak (measured 19.15 MPa at 2.54 % strain) and 80 % of it
+// after the peak.
+TEST_F(LabTest, UtsAtChi100ReachesPeakAndEightyPercentPostPeak) {
+  const SceneRun run = lab("uts", {{"rate", "5"}, {"chi", "100"}, {"tau", "150e6"}, {"progsec", "0"}});
+  const std::string stop = read_text(run.file("out/stop.json"));
+  EXPECT_EQ(json_string(stop, "reason"), "post_peak") << stop;
+  EXPECT_NEAR(json_number(stop, "max_strain"), 3 * 15e6 * 101 / 20e9, 1e-12) << stop;
+  EXPECT_GT(json_number(stop, "peak_strain"), 0.01) << "beyond the old fixed stop";
+  EXPECT_NEAR(json_number(stop, "peak_stress_pa") / 19147706.66, 1.0, 0.02) << stop;
 }
 
 // Compression to 0.25 % strain (pre-peak) on 1 and 2 ranks.

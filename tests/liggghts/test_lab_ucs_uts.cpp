@@ -251,3 +251,53 @@ TEST_F(LabTest, CompressionOnTwoRanksMatchesOneRank) {
 }
 
 }  // namespace
+
+namespace {
+
+// Rows of a CSV file after its header, as text (bitwise comparison).
+std::vector<std::string> data_rows(const std::string &path) {
+  std::ifstream in(path);
+  std::vector<std::string> rows;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) rows.push_back(line);
+  return rows;
+}
+
+}  // namespace
+
+// Checkpoint and resume: a UCS run stopped by a step budget at 13,000 steps
+// (about half of the 24,800 of the whole test), then resumed from its
+// checkpoint at 12,000 with -var resume 1, gives exactly the stress-strain
+// rows and crack table of an uninterrupted run with the same checkpoints
+// (serial; the chunk after a checkpoint is set up afresh in both runs).
+TEST_F(LabTest, UcsStoppedAtHalfAndResumedEqualsUninterruptedRun) {
+  const Vars common = {{"rate", "5"}, {"restartevery", "12000"}, {"progsec", "0"}};
+  const SceneRun whole = lab("ucs", common);
+  Vars first = common;
+  first.push_back({"maxsteps", "13000"});
+  const SceneRun part = lab("ucs", first);
+  EXPECT_NE(read_text(part.file("out/stop.json")).find("\"reason\": \"step_budget\""),
+            std::string::npos);
+  ASSERT_TRUE(fs::exists(part.file("out/restart/lab.restart")));
+  Vars again = common;
+  again.insert(again.begin(), {{"labdir", kLab},
+                               {"sampledir", sample_dir_},
+                               {"outdir", "out"},
+                               {"D0", std::to_string(kDiameter)},
+                               {"np", "1"},
+                               {"resume", "1"}});
+  const SceneRun rest = softbond_test::run_scene_in(part.dir, kLab + "/in.ucs", again, 1);
+  ASSERT_EQ(rest.exit_code, 0) << rest.screen.substr(0, 4000);
+  const std::string stop = read_text(part.file("out/stop.json"));
+  EXPECT_EQ(json_string(stop, "reason"), "post_peak") << stop;
+  const auto a = data_rows(whole.file("out/stress_strain.csv"));
+  const auto b = data_rows(part.file("out/stress_strain.csv"));
+  ASSERT_GT(a.size(), 100u);
+  EXPECT_EQ(a, b) << "stress-strain rows";
+  const auto ca = data_rows(whole.file("out/cracks.csv"));
+  const auto cb = data_rows(part.file("out/cracks.csv"));
+  ASSERT_GT(ca.size(), 50u);
+  EXPECT_EQ(ca, cb) << "crack table";
+  EXPECT_EQ(read_text(whole.file("out/stop.json")), stop);
+}

@@ -66,8 +66,9 @@ std::string tiny_sample() {
   fs::remove_all(dir);
   const std::string cmd = "/usr/bin/python3 " + kRepo +
                           "/examples/genesis/make-sample --shape cylinder --diameter 0.012 "
-                          "--height 0.024 --seed 3 --out " + dir + " --exe " +
-                          softbond_test::softbond_executable() + " > " + dir + ".log 2>&1";
+                          "--height 0.024 --seed 3 --out " +
+                          dir + " --exe " + softbond_test::softbond_executable() + " > " + dir +
+                          ".log 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir + ".log");
   return dir;
 }
@@ -104,8 +105,8 @@ TEST(LabDriver, MissingOutdirAndSampledirAreNamedOnStderr) {
     const LabRun a = scene(std::string("nooutdir-") + test, test, "-var labdir " + kLab);
     EXPECT_NE(a.exit_code, 0) << test;
     EXPECT_TRUE(has(a.err, "-var outdir DIR")) << test << ": " << a.err;
-    const LabRun b = scene(std::string("nosampledir-") + test, test,
-                        "-var labdir " + kLab + " -var outdir out");
+    const LabRun b =
+        scene(std::string("nosampledir-") + test, test, "-var labdir " + kLab + " -var outdir out");
     EXPECT_NE(b.exit_code, 0) << test;
     EXPECT_TRUE(has(b.err, "-var sampledir DIR")) << test << ": " << b.err;
   }
@@ -114,7 +115,8 @@ TEST(LabDriver, MissingOutdirAndSampledirAreNamedOnStderr) {
 TEST(LabDriver, UnknownPresetStopsWithTheAcceptedOnes) {
   const LabRun r = scene("badpreset", "uts", base_args("out") + " -var preset turbo");
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_TRUE(has(r.err, "preset turbo: accepted presets are fast, standard, publication")) << r.err;
+  EXPECT_TRUE(has(r.err, "preset turbo: accepted presets are fast, standard, publication"))
+      << r.err;
 }
 
 TEST(LabDriver, MissingMaterialFileStopsNamingIt) {
@@ -128,7 +130,8 @@ TEST(LabDriver, MissingMaterialFileStopsNamingIt) {
 // stop.json gives the reason and no strength, stderr says so; with progsec
 // 1e-9 every clock read prints a progress line.
 TEST(LabDriver, StepBudgetStopReportsNoStrengthAndProgressReachesStderr) {
-  const LabRun r = scene("budget", "ucs", base_args("out") + " -var maxsteps 600 -var progsec 1e-9");
+  const LabRun r =
+      scene("budget", "ucs", base_args("out") + " -var maxsteps 600 -var progsec 1e-9");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string stop = read_text(r.dir + "/out/stop.json");
   EXPECT_TRUE(has(stop, "\"reason\": \"step_budget\"")) << stop;
@@ -151,8 +154,8 @@ TEST(LabDriver, StepBudgetStopReportsNoStrengthAndProgressReachesStderr) {
     ++rows;
   }
   EXPECT_EQ(rows, 3);  // every 200 steps
-  for (const char *f : {"peak_particles.vtk", "stop_particles.vtk", "peak_cracks.vtp",
-                        "stop_cracks.vtp"})
+  for (const char *f :
+       {"peak_particles.vtk", "stop_particles.vtk", "peak_cracks.vtp", "stop_cracks.vtp"})
     EXPECT_TRUE(fs::exists(r.dir + "/out/frames/" + f)) << f;
 }
 
@@ -164,8 +167,9 @@ TEST(LabDriver, PresetAndMaterialSnippetSetParametersAndVarWins) {
     std::ofstream f(dir + "/mat.in");
     f << "variable sigma index 21e6\nvariable chi index 50\n";
   }
-  const LabRun a = scene("preset", "uts", base_args("out") + " -var maxsteps 200 -var preset fast -var material " +
-                                            dir + "/mat.in -var chi 12");
+  const LabRun a = scene("preset", "uts",
+                         base_args("out") + " -var maxsteps 200 -var preset fast -var material " +
+                             dir + "/mat.in -var chi 12");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const std::string tj = read_text(a.dir + "/out/test.json");
   EXPECT_EQ(json_number(tj, "strain_rate_per_s"), 8.0) << tj;
@@ -174,7 +178,8 @@ TEST(LabDriver, PresetAndMaterialSnippetSetParametersAndVarWins) {
   EXPECT_EQ(json_number(tj, "chi"), 12.0) << tj;
   // max strain from the material: 3 sigma (1 + chi) / Eb = 3 * 21e6 * 13 / 20e9
   EXPECT_NEAR(json_number(tj, "max_strain"), 3 * 21e6 * 13 / 20e9, 1e-12) << tj;
-  const LabRun b = scene("preset-rate", "uts", base_args("out") + " -var maxsteps 200 -var preset fast -var rate 3");
+  const LabRun b = scene("preset-rate", "uts",
+                         base_args("out") + " -var maxsteps 200 -var preset fast -var rate 3");
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(json_number(read_text(b.dir + "/out/test.json"), "strain_rate_per_s"), 3.0);
 }
@@ -186,7 +191,8 @@ TEST(LabDriver, RunQuickRefusesUnknownPresetAndMissingMaterial) {
   const std::string q = kRepo + "/examples/berea/run-quick > out.txt 2> err.txt";
   int st = std::system((base + "PRESET=turbo " + q).c_str());
   EXPECT_EQ(WEXITSTATUS(st), 2);
-  EXPECT_TRUE(has(read_text(dir + "/err.txt"), "unknown PRESET 'turbo'; accepted: fast standard publication"));
+  EXPECT_TRUE(has(read_text(dir + "/err.txt"),
+                  "unknown PRESET 'turbo'; accepted: fast standard publication"));
   st = std::system((base + "MATERIAL=/no/such.in " + q).c_str());
   EXPECT_EQ(WEXITSTATUS(st), 2);
   EXPECT_TRUE(has(read_text(dir + "/err.txt"), "MATERIAL file '/no/such.in' not found"));

@@ -89,9 +89,7 @@ class LabTest : public ::testing::Test {
  protected:
   static std::string sample_dir_;
 
-  static void SetUpTestSuite() {
-    sample_dir_ = kRepo + "/tests/liggghts/data/lab-tiny-cylinder";
-  }
+  static void SetUpTestSuite() { sample_dir_ = kRepo + "/tests/liggghts/data/lab-tiny-cylinder"; }
 
   // Runs examples/lab/in.<test> with outputs in RUN/out.
   SceneRun lab(const std::string &test, Vars vars, int np = 1) {
@@ -109,8 +107,8 @@ class LabTest : public ::testing::Test {
   // post/analyze-run on RUN/out; returns summary.json.
   std::string analyze(const SceneRun &run) {
     const std::string out = run.dir + "/out";
-    const std::string cmd = kRepo + "/post/analyze-run " + out + " > " + out +
-                            "/analyze.txt 2> " + out + "/analyze.log";
+    const std::string cmd = kRepo + "/post/analyze-run " + out + " > " + out + "/analyze.txt 2> " +
+                            out + "/analyze.log";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(out + "/analyze.log");
     return read_text(out + "/summary.json");
   }
@@ -144,16 +142,17 @@ class LabTest : public ::testing::Test {
     EXPECT_NE(stop.find("\"reached_peak\": true"), std::string::npos) << stop;
     EXPECT_EQ(json_number(stop, "peak_step"), c.step[ipk]);
     EXPECT_EQ(json_number(stop, "final_step"), c.step.back());
-    const std::regex frames("\"frames\": \\{\"peak\": (\\d+), \"peak_particles\": (\\d+), "
-                            "\"post80\": (\\d+), \"stop\": (\\d+)\\}");
+    const std::regex frames(
+        "\"frames\": \\{\"peak\": (\\d+), \"peak_particles\": (\\d+), "
+        "\"post80\": (\\d+), \"stop\": (\\d+)\\}");
     std::smatch m;
     ASSERT_TRUE(std::regex_search(stop, m, frames)) << stop;
     EXPECT_EQ(std::stod(m[1]), c.step[ipk]);
     EXPECT_LE(std::stod(m[2]), c.step[ipk]);
     EXPECT_EQ(std::stod(m[3]), c.step.back());
     EXPECT_EQ(std::stod(m[4]), c.step.back());
-    for (const char *f : {"peak_particles.vtk", "peak_cracks.vtp", "stop_particles.vtk",
-                          "stop_cracks.vtp"})
+    for (const char *f :
+         {"peak_particles.vtk", "peak_cracks.vtp", "stop_particles.vtk", "stop_cracks.vtp"})
       EXPECT_TRUE(fs::exists(run.file(std::string("out/frames/") + f))) << f;
     // the stop crack frame holds every crack of the table
     const std::string vtp = read_text(run.file("out/frames/stop_cracks.vtp"));
@@ -168,8 +167,8 @@ TEST_F(LabTest, UcsStopsAtEightyPercentPostPeakAndAnalyzes) {
   const SceneRun run = lab("ucs", {{"rate", "5"}});
   expect_stopped_at_80_percent(run, "ucs");
   const std::string stop = read_text(run.file("out/stop.json"));
-  std::printf("[ lab pin ] ucs peak %.12g Pa at strain %.12g\n", json_number(stop, "peak_stress_pa"),
-              json_number(stop, "peak_strain"));
+  std::printf("[ lab pin ] ucs peak %.12g Pa at strain %.12g\n",
+              json_number(stop, "peak_stress_pa"), json_number(stop, "peak_strain"));
   EXPECT_NEAR(json_number(stop, "peak_stress_pa") / 47425560.79, 1.0, 0.02) << stop;
   EXPECT_NEAR(json_number(stop, "peak_strain") / 0.006904268, 1.0, 0.03) << stop;
   const std::string summary = analyze(run);
@@ -206,7 +205,8 @@ TEST_F(LabTest, UtsStopsAtEightyPercentPostPeakAndAnalyzes) {
 // test reach its peak (measured 19.15 MPa at 2.54 % strain) and 80 % of it
 // after the peak.
 TEST_F(LabTest, UtsAtChi100ReachesPeakAndEightyPercentPostPeak) {
-  const SceneRun run = lab("uts", {{"rate", "5"}, {"chi", "100"}, {"tau", "150e6"}, {"progsec", "0"}});
+  const SceneRun run =
+      lab("uts", {{"rate", "5"}, {"chi", "100"}, {"tau", "150e6"}, {"progsec", "0"}});
   const std::string stop = read_text(run.file("out/stop.json"));
   EXPECT_EQ(json_string(stop, "reason"), "post_peak") << stop;
   EXPECT_NEAR(json_number(stop, "max_strain"), 3 * 15e6 * 101 / 20e9, 1e-12) << stop;

@@ -10,7 +10,7 @@
 //  * presets and material snippets set the recorded parameters, and an
 //    explicit -var wins over both;
 //  * run-quick refuses an unknown PRESET and a missing MATERIAL.
-// Runs are a few hundred steps of the tiny cylinder of the other lab tests.
+// Runs are a few hundred steps of the committed tiny cylinder of the lab tests.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -59,19 +59,8 @@ LabRun scene(const std::string &name, const std::string &test, const std::string
   return r;
 }
 
-std::string tiny_sample() {
-  static std::string dir;
-  if (!dir.empty()) return dir;
-  dir = std::string(SOFTBOND_TEST_WORK_DIR) + "/LabDriver.sample-" + std::to_string(::getpid());
-  fs::remove_all(dir);
-  const std::string cmd = "/usr/bin/python3 " + kRepo +
-                          "/examples/genesis/make-sample --shape cylinder --diameter 0.012 "
-                          "--height 0.024 --seed 3 --out " +
-                          dir + " --exe " + softbond_test::softbond_executable() + " > " + dir +
-                          ".log 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir + ".log");
-  return dir;
-}
+// The committed tiny cylinder of the lab tests (no genesis needed).
+std::string tiny_sample() { return kRepo + "/tests/liggghts/data/lab-tiny-cylinder"; }
 
 std::string base_args(const std::string &outdir) {
   return "-var labdir " + kLab + " -var sampledir " + tiny_sample() + " -var outdir " + outdir +
@@ -196,4 +185,41 @@ TEST(LabDriver, RunQuickRefusesUnknownPresetAndMissingMaterial) {
   st = std::system((base + "MATERIAL=/no/such.in " + q).c_str());
   EXPECT_EQ(WEXITSTATUS(st), 2);
   EXPECT_TRUE(has(read_text(dir + "/err.txt"), "MATERIAL file '/no/such.in' not found"));
+}
+
+// run-quick on the committed tiny sample (cached as OUT/sample, so no
+// genesis): a scene error is printed with its ERROR line and exit code 1; a
+// test stopped by its step budget gives no strength and no ratio, exit 3.
+LabRun run_quick(const std::string &name, const std::string &env) {
+  LabRun r;
+  r.dir = fresh_dir(name);
+  fs::copy(kRepo + "/tests/liggghts/data/lab-tiny-cylinder", r.dir + "/out/sample",
+           fs::copy_options::recursive);
+  const std::string cmd = "cd '" + r.dir + "' && OUT='" + r.dir + "/out' EXE='" +
+                          softbond_test::softbond_executable() + "' RENDER=0 " + env + " " + kRepo +
+                          "/examples/berea/run-quick > stdout.txt 2> stderr.txt";
+  const int st = std::system(cmd.c_str());
+  r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = read_text(r.dir + "/stdout.txt");
+  r.err = read_text(r.dir + "/stderr.txt");
+  return r;
+}
+
+TEST(LabDriver, RunQuickPrintsTheSceneErrorAndExitsOne) {
+  const LabRun r = run_quick("run-quick-error", "EXTRA_VARS='-var material /no/such.in'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_TRUE(has(r.err, "run-quick: ucs run failed")) << r.err;
+  EXPECT_TRUE(has(r.err, "ERROR on proc 0: Cannot open input script /no/such.in")) << r.err;
+}
+
+TEST(LabDriver, RunQuickWithoutPeakReportsNoStrengthNoRatioAndExitsThree) {
+  const LabRun r = run_quick("run-quick-budget", "EXTRA_VARS='-var maxsteps 400 -var progsec 0'");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  const std::string s = read_text(r.dir + "/out/summary.json");
+  EXPECT_TRUE(has(s, "\"ucs_mpa\": null")) << s;
+  EXPECT_TRUE(has(s, "\"uts_mpa\": null")) << s;
+  EXPECT_TRUE(has(s, "\"ratio\": null")) << s;
+  EXPECT_TRUE(has(s, "\"ucs_peak_strain\": null")) << s;
+  EXPECT_TRUE(has(r.err, "ucs stopped by step_budget")) << r.err;
+  EXPECT_TRUE(has(r.out, "run-quick [4/4] summary")) << r.out;
 }

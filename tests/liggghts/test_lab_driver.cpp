@@ -193,6 +193,7 @@ TEST(LabDriver, RunQuickRefusesUnknownPresetAndMissingMaterial) {
 LabRun run_quick(const std::string &name, const std::string &env) {
   LabRun r;
   r.dir = fresh_dir(name);
+  fs::create_directories(r.dir + "/out");
   fs::copy(kRepo + "/tests/liggghts/data/lab-tiny-cylinder", r.dir + "/out/sample",
            fs::copy_options::recursive);
   const std::string cmd = "cd '" + r.dir + "' && OUT='" + r.dir + "/out' EXE='" +

@@ -56,6 +56,11 @@ TABLE1 = {"Ec": 20e9, "kappa": 4.0, "mu": 0.5, "Eb": 20e9, "kappab": 4.0,
 
 # Scene settings of the README's baseline (examples/berea/run-quick).
 BASELINE_VARS = {"rate": 2, "alpha": 0.7, "seed": 4711, "vtkevery": 1000000000}
+# Passed to every test but not part of its identity: the engine re-runs a killed
+# test from its start, so the scenes' own checkpoints (which re-run LIGGGHTS's
+# setup and so move the round-off) are off, and a study's results do not depend
+# on whether it was interrupted.
+RUN_VARS = {"restartevery": 0}
 
 
 class StudyError(Exception):
@@ -237,7 +242,7 @@ class Job:
         cmd += [exe, "-in", os.path.join(lab, "in.%s" % self.test), "-var", "labdir", lab,
                 "-var", "sampledir", sample_dir, "-var", "outdir", run_dir,
                 "-var", "D0", repr(d0), "-var", "np", str(self.np)]
-        for name, value in sorted(self.vars.items()):
+        for name, value in sorted(dict(RUN_VARS, **self.vars).items()):
             cmd += ["-var", name, value if isinstance(value, str) else repr(value)]
         return cmd + ["-log", "none", "-screen", "/dev/null"]
 

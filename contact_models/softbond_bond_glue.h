@@ -27,6 +27,7 @@
 #include "settings.h"
 #include "softbond_properties.h"
 #include "softbond_runtime.h"
+#include "softbond_timestep_guard.h"
 #include "update.h"
 
 namespace softbond {
@@ -104,25 +105,6 @@ inline BondKernel select_kernel(bool moments, bool shear, bool soften, bool coul
   return table[(moments << 3) | (shear << 2) | (soften << 1) | int(coulomb)];
 }
 
-// Per-atom stiffness sums for the critical time step of the first force
-// evaluation of each run (model-spec.md §7.1).
-class TimestepEstimator {
- public:
-  void begin(int nmax) {
-    kt_.assign(nmax, 0.0);
-    kr_.assign(nmax, 0.0);
-  }
-  void add(int i, double kt_N_per_m, double kr_Nm_per_rad) {
-    kt_[i] += kt_N_per_m;
-    kr_[i] += kr_Nm_per_rad;
-  }
-  void report(LAMMPS_NS::LAMMPS *lmp, double safety);
-
- private:
-  std::vector<double> kt_, kr_;
-  double last_reported_s_ = 0.0;
-};
-
 class BondGlue {
  public:
   BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *hsetup, bool is_wall);
@@ -151,20 +133,22 @@ class BondGlue {
   void add_point_energy(const LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point) const;
   bool owns_pair(const LIGGGHTS::ContactModels::SurfacesCloseData &d) const;
   void add_timestep_stiffness(const PairFrame &f, bool bonded, double kn_point, double ks_point);
+  void add_wall_timestep_stiffness(const LIGGGHTS::ContactModels::SurfacesCloseData &d,
+                                   double kn_point, double ks_point);
 
   LAMMPS_NS::LAMMPS *lmp_;
   bool is_wall_;
   int history_offset_ = -1;
   bool moments_ = true, shear_failure_ = true, softening_ = true, elastic_unloading_ = false;
   double dt_safety_ = 0.8;
+  bool dt_stop_ = true;  // dtSafetyAction error (true) or warn
   BondProperties p_;
   BondKernel kernel_ = nullptr;
   std::vector<PairParams> pair_params_;  // (ntypes+1)^2, row-major by type
   int ntypes1_ = 0;                      // ntypes + 1
   SoftbondRuntime *rt_ = &SoftbondRuntime::instance();
   Unloading rule_ = Unloading::Secant;
-  bool estimate_dt_ = false;
-  TimestepEstimator dt_estimator_;
+  TimestepEstimator &dt_estimator_ = TimestepEstimator::shared();
 };
 
 }  // namespace glue

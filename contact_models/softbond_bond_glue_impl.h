@@ -53,6 +53,14 @@ inline void check_newton_and_atom_style(LAMMPS_NS::LAMMPS *lmp) {
   lmp->error->all(FLERR, s.str().c_str());
 }
 
+// dtSafetyAction error|warn, one setting object per Settings.
+inline void register_dt_safety_action(::Settings &settings, bool &target) {
+  auto &map = access::settings_map(settings);
+  ::Setting *&slot = map[DtSafetyActionSetting::kName];
+  if (!slot) slot = new DtSafetyActionSetting();
+  static_cast<DtSafetyActionSetting *>(slot)->registerTarget(target);
+}
+
 inline void BondGlue::register_settings(::Settings &settings) {
   if (!is_wall_ && lmp_->domain->box_exist) check_newton_and_atom_style(lmp_);
   settings.registerOnOff("moments", moments_, true);
@@ -60,6 +68,7 @@ inline void BondGlue::register_settings(::Settings &settings) {
   settings.registerOnOff("softening", softening_, true);
   settings.registerOnOff("elasticUnloading", elastic_unloading_, false);
   settings.registerDoubleSetting("dtSafety", dt_safety_, 0.8);
+  register_dt_safety_action(settings, dt_stop_);
   if (!is_wall_) register_unknown_keyword_guard(settings, kCohesionStyle);
 }
 
@@ -124,7 +133,8 @@ inline void BondGlue::connect(PropertyRegistry &registry) {
   connect_properties(registry);
   choose_kernel();
   register_contact_distance();
-  estimate_dt_ = true;
+  dt_estimator_.arm(dt_safety_, dt_stop_);
+  ensure_guard_fix(lmp_);
 }
 
 inline void BondGlue::choose_kernel() {
@@ -173,7 +183,7 @@ inline void BondGlue::begin_pass() {
   if (rt.count_bonds) rt.bonds_intact = rt.bonds_softening = 0;
   if (rt.install.pending) rt.installed_last = 0;
   if (rt.sum_energy) rt.bond_elastic_J = rt.point_elastic_J = 0.0;
-  if (estimate_dt_) dt_estimator_.begin(lmp_->atom->nmax);
+  dt_estimator_.begin_if_armed(lmp_->atom->nmax);
 }
 
 inline void BondGlue::end_pass() {
@@ -191,10 +201,6 @@ inline void BondGlue::end_pass() {
       if (lmp_->screen) fputs(s.str().c_str(), lmp_->screen);
       if (lmp_->logfile) fputs(s.str().c_str(), lmp_->logfile);
     }
-  }
-  if (estimate_dt_) {
-    dt_estimator_.report(lmp_, dt_safety_);
-    estimate_dt_ = false;
   }
 }
 
@@ -322,9 +328,18 @@ inline void BondGlue::add_timestep_stiffness(const PairFrame &f, bool bonded, do
   if (f.p2 < nlocal) dt_estimator_.add(f.p2, kt, kr2);
 }
 
+// A touching wall contact of local atom i: kn = pi R E_c, rotational ks R^2.
+inline void BondGlue::add_wall_timestep_stiffness(const SurfacesCloseData &d, double kn_point,
+                                                  double ks_point) {
+  if (!dt_estimator_.active() || !(kn_point > 0.0) || d.i >= lmp_->atom->nlocal) return;
+  const double r = lmp_->atom->radius[d.i];
+  dt_estimator_.add(d.i, kn_point, ks_point * r * r);
+}
+
 inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_point,
                               ForceData &i_forces, ForceData &j_forces) {
-  if (is_wall_ || !d.contact_history) return;
+  if (is_wall_) return add_wall_timestep_stiffness(d, kn_point, ks_point);
+  if (!d.contact_history) return;
   double *slot = &d.contact_history[history_offset_];
   SoftbondRuntime &rt = *rt_;
   if (rt.sum_energy && kn_point > 0.0 && owns_pair(d)) add_point_energy(d, kn_point);
@@ -335,7 +350,7 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
     // Never bonded, or broken: a broken bond keeps its record (and so never
     // re-forms) while the pair stays in range.
     if (state != kStateNone && d.contact_flags) *d.contact_flags |= CONTACT_COHESION_MODEL;
-    if (estimate_dt_ && kn_point > 0.0)
+    if (dt_estimator_.active() && kn_point > 0.0)
       add_timestep_stiffness(pair_frame(d, false), false, kn_point, ks_point);
     return;
   }
@@ -349,7 +364,7 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
     std::memcpy(&h, slot, sizeof(BondHistory));
   }
   if (d.contact_flags) *d.contact_flags |= CONTACT_COHESION_MODEL;
-  if (estimate_dt_) add_timestep_stiffness(f, true, kn_point, ks_point);
+  if (dt_estimator_.active()) add_timestep_stiffness(f, true, kn_point, ks_point);
   const BondConstants c = constants(f);
   const BondForces b = kernel_(c, h, f.k, rule_);
   std::memcpy(slot, &h, sizeof(BondHistory));
@@ -393,35 +408,6 @@ inline void BondGlue::collect_bond(const PairFrame &f, const BondHistory &h) con
                  ? 1.0 - normal_envelope_N(h.delta_max_m, f_max, c.kn_N_per_m, chi) / f_max
                  : 0.0;
   SoftbondRuntime::instance().bonds.push_back(s);
-}
-
-inline void TimestepEstimator::report(LAMMPS_NS::LAMMPS *lmp, double safety) {
-  LAMMPS_NS::Atom *atom = lmp->atom;
-  double local[2] = {HUGE_VAL, HUGE_VAL}, global[2];
-  for (int i = 0; i < atom->nlocal; ++i) {
-    const double m = atom->rmass[i], r = atom->radius[i];
-    local[0] = std::min(local[0], critical_timestep_translational_s(m, kt_[i]));
-    local[1] = std::min(local[1], critical_timestep_rotational_s(0.4 * m * r * r, kr_[i]));
-  }
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, lmp->world);
-  const double crit = std::min(global[0], global[1]);
-  if (!std::isfinite(crit)) return;
-  const double dt = lmp->update->dt;
-  if (lmp->comm->me == 0 && std::fabs(crit - last_reported_s_) > 0.01 * crit) {
-    std::ostringstream s;
-    s << "cohesion softbond: critical time step " << crit << " s (translational " << global[0]
-      << " s, rotational " << global[1] << " s; PFC estimate sqrt(m/K)); timestep " << dt
-      << " s = " << dt / crit << " of it\n";
-    if (lmp->screen) fputs(s.str().c_str(), lmp->screen);
-    if (lmp->logfile) fputs(s.str().c_str(), lmp->logfile);
-  }
-  if (dt > safety * crit && std::fabs(crit - last_reported_s_) > 0.01 * crit) {
-    std::ostringstream w;
-    w << "cohesion softbond: timestep " << dt << " s exceeds dtSafety = " << safety
-      << " of the critical time step " << crit << " s";
-    lmp->error->warning(FLERR, w.str().c_str());
-  }
-  last_reported_s_ = crit;
 }
 
 }  // namespace glue

@@ -12,6 +12,8 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -20,6 +22,8 @@
 #include "modify.h"
 #include "error.h"
 #include "fix_args.h"
+#include "output.h"
+#include "physics/bending_share.h"
 #include "update.h"
 
 namespace softbond {
@@ -35,10 +39,13 @@ class PvdSeries {
     write();
     return name.str();
   }
+  // An empty collection (probes that the prefix can be written).
+  bool write_empty() const { return write(); }
 
  private:
-  void write() const {
+  bool write() const {
     std::ofstream out(prefix_ + ".pvd");
+    if (!out) return false;
     out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
         << "  <Collection>\n";
     out.precision(17);
@@ -47,6 +54,7 @@ class PvdSeries {
       out << "    <DataSet timestep=\"" << e.first << "\" part=\"0\" file=\"" << base << "\"/>\n";
     }
     out << "  </Collection>\n</VTKFile>\n";
+    return bool(out);
   }
   std::string prefix_;
   std::vector<std::pair<double, std::string>> entries_;
@@ -55,7 +63,8 @@ class PvdSeries {
 namespace {
 
 constexpr const char *kStyle = "fix softbond/cracks";
-constexpr int kPacked = 25;  // doubles per packed BreakEvent
+constexpr int kPacked = 25;      // doubles per packed BreakEvent
+constexpr int kRestartHead = 6;  // doubles before the events in the restart record
 
 void pack(const BreakEvent &e, double *b) {
   const double v[kPacked] = {double(e.step),
@@ -81,7 +90,7 @@ void pack(const BreakEvent &e, double *b) {
                              e.info.dissipated_J,
                              e.sigma_c_Pa,
                              e.tau_c_Pa,
-                             0,
+                             double(e.info.both_criteria),
                              0};
   std::memcpy(b, v, sizeof(v));
 }
@@ -129,6 +138,28 @@ bool event_order(const BreakEvent &a, const BreakEvent &b) {
   return a.id2 < b.id2;
 }
 
+constexpr const char *kHeader =
+    "step,time_s,id1,id2,mode,x_m,y_m,z_m,nx,ny,nz,radius_m,fn_N,fs_N,mb_Nm,mt_Nm,"
+    "delta_n_m,theta_rad,softened,released_J,dissipated_J,sigma_c_Pa,tau_c_Pa,"
+    "both_criteria,bending_share\n";
+
+// One CSV row, newline included.
+std::string csv_row(const BreakEvent &e) {
+  char buf[640];
+  int n = snprintf(buf, sizeof(buf), "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,",
+                   (long long)e.step, e.time_s, e.id1, e.id2, e.mode, e.position_m[0],
+                   e.position_m[1], e.position_m[2], e.normal[0], e.normal[1], e.normal[2],
+                   e.radius_m);
+  snprintf(buf + n, sizeof(buf) - n,
+           "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g,%d,%.12g\n",
+           e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
+           e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad, e.info.softened ? 1 : 0,
+           e.info.released_J, e.info.dissipated_J, e.sigma_c_Pa, e.tau_c_Pa,
+           e.info.both_criteria ? 1 : 0,
+           bending_share(e.info.delta_n_m, e.radius_m, e.info.theta_rad));
+  return buf;
+}
+
 }  // namespace
 
 FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
@@ -144,26 +175,41 @@ FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
                  "fix softbond/cracks: only one such fix may be defined (found another: "
                  "'unfix' it first)");
   parse(narg, arg);
-  if (comm->me == 0 && !csv_path_.empty()) {
-    std::ifstream probe(csv_path_);
-    const bool has_content = append_ && probe.good() && probe.peek() != EOF;
-    csv_ = fopen(csv_path_.c_str(), append_ ? "a" : "w");
-    if (!csv_) {
-      std::string msg = std::string(kStyle) + ": cannot open file '" + csv_path_ + "'";
-      error->one(FLERR, msg.c_str());
-    }
-    if (!has_content)
-      fprintf(csv_,
-              "step,time_s,id1,id2,mode,x_m,y_m,z_m,nx,ny,nz,radius_m,fn_N,fs_N,mb_Nm,mt_Nm,"
-              "delta_n_m,theta_rad,softened,released_J,dissipated_J,sigma_c_Pa,tau_c_Pa,"
-              "both_criteria\n");
-  }
-  if (!vtk_prefix_.empty()) crack_series_ = new PvdSeries(vtk_prefix_);
-  if (!bond_prefix_.empty()) bond_series_ = new PvdSeries(bond_prefix_);
+  open_outputs();
   SoftbondRuntime &rt = SoftbondRuntime::instance();
   rt.record_breaks = true;
   rt.count_bonds = true;
   rt.breaks.clear();
+}
+
+// Opens the table and probes the VTK prefixes on rank 0; every rank stops
+// with the same error if one cannot be written.
+void FixSoftbondCracks::open_outputs() {
+  std::string failed;
+  if (comm->me == 0) {
+    if (!csv_path_.empty()) {
+      std::ifstream probe(csv_path_);
+      const bool has_content = append_ && probe.good() && probe.peek() != EOF;
+      csv_ = fopen(csv_path_.c_str(), append_ ? "a" : "w");
+      if (!csv_) failed = "file '" + csv_path_ + "': " + std::strerror(errno);
+      else if (!has_content)
+        fputs(kHeader, csv_), fflush(csv_);
+    }
+    for (const std::string *prefix : {&vtk_prefix_, &bond_prefix_}) {
+      if (prefix->empty() || !failed.empty()) continue;
+      if (!PvdSeries(*prefix).write_empty())
+        failed = "'" + *prefix + ".pvd' (vtk/bonds prefix): " + std::strerror(errno);
+    }
+  }
+  int bad = failed.empty() ? 0 : 1;
+  MPI_Bcast(&bad, 1, MPI_INT, 0, world);
+  if (bad) {
+    const std::string msg = std::string(kStyle) + ": cannot open " + failed +
+                            " for writing (does the directory exist and is it writable?)";
+    error->all(FLERR, msg.c_str());
+  }
+  if (!vtk_prefix_.empty()) crack_series_ = new PvdSeries(vtk_prefix_);
+  if (!bond_prefix_.empty()) bond_series_ = new PvdSeries(bond_prefix_);
 }
 
 FixSoftbondCracks::~FixSoftbondCracks() {
@@ -248,50 +294,59 @@ void FixSoftbondCracks::pre_force(int) {
   SoftbondRuntime::instance().collect_bonds = bond_series_ && output_step(bond_every_);
 }
 
+// Events are gathered only at steps that already pay for output (thermo,
+// VTK), at restart writes, when a value of the fix is asked for, and at the
+// end of a run: a step without output costs no MPI collective.
 void FixSoftbondCracks::end_of_step() {
-  collect();
-  if (crack_series_ && output_step(vtk_every_)) write_crack_vtk();
+  const bool vtk = crack_series_ && output_step(vtk_every_);
+  if (vtk || update->ntimestep == output->next_thermo) collect();
+  if (vtk) write_crack_vtk();
   if (bond_series_ && output_step(bond_every_)) write_bond_vtk();
 }
 
+void FixSoftbondCracks::post_run() { collect(); }
+
 // Moves the break events of all ranks to rank 0, in (step, id1, id2) order,
-// so the table does not depend on the MPI layout.
+// so the table does not depend on the MPI layout.  One MPI_Allreduce of the
+// pending counts (and of the bond census); the gather only if a bond broke.
 void FixSoftbondCracks::collect() {
   SoftbondRuntime &rt = SoftbondRuntime::instance();
-  std::vector<double> local(rt.breaks.size() * kPacked);
-  for (size_t e = 0; e < rt.breaks.size(); ++e) pack(rt.breaks[e], &local[e * kPacked]);
+  double local[6] = {double(rt.breaks.size()), 0, 0, 0, double(rt.bonds_intact),
+                     double(rt.bonds_softening)};
+  for (const BreakEvent &e : rt.breaks) {
+    local[e.mode == 1 ? 1 : 2] += 1.0;
+    local[3] += e.info.both_criteria ? 1.0 : 0.0;
+  }
+  double global[6];
+  MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_SUM, world);
+  n_tensile_ += global[1];
+  n_shear_ += global[2];
+  n_ties_ += global[3];
+  bonds_intact_ = global[4];
+  bonds_softening_ = global[5];
+  if (global[0] == 0.0) return;
+  std::vector<double> packed(rt.breaks.size() * kPacked);
+  for (size_t e = 0; e < rt.breaks.size(); ++e) pack(rt.breaks[e], &packed[e * kPacked]);
   rt.breaks.clear();
-  const std::vector<double> all = gather_to_root(world, local);
+  const std::vector<double> all = gather_to_root(world, packed);
+  if (comm->me != 0) return;
   std::vector<BreakEvent> events;
   for (size_t k = 0; k < all.size(); k += kPacked) {
     events.push_back(unpack(&all[k]));
     events.back().time_s += time_offset_s_;
   }
   std::sort(events.begin(), events.end(), event_order);
-  for (const auto &e : events) {
-    (e.mode == 1 ? n_tensile_ : n_shear_) += 1.0;
-    n_ties_ += e.info.both_criteria ? 1.0 : 0.0;
-  }
-  double counts[3] = {n_tensile_, n_shear_, n_ties_};
-  MPI_Bcast(counts, 3, MPI_DOUBLE, 0, world);
-  n_tensile_ = counts[0], n_shear_ = counts[1], n_ties_ = counts[2];
-  if (comm->me != 0) return;
   write_csv(events);
-  if (crack_series_) all_.insert(all_.end(), events.begin(), events.end());
+  all_.insert(all_.end(), events.begin(), events.end());
 }
 
+// One write per batch of whole rows, then a flush: a killed run leaves at
+// most an unterminated last line (doc/fix_softbond_cracks.md).
 void FixSoftbondCracks::write_csv(const std::vector<BreakEvent> &events) {
   if (!csv_) return;
-  for (const auto &e : events) {
-    fprintf(csv_, "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,",
-            (long long)e.step, e.time_s, e.id1, e.id2, e.mode, e.position_m[0], e.position_m[1],
-            e.position_m[2], e.normal[0], e.normal[1], e.normal[2], e.radius_m);
-    fprintf(csv_, "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g,%d\n",
-            e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
-            e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad, e.info.softened ? 1 : 0,
-            e.info.released_J, e.info.dissipated_J, e.sigma_c_Pa, e.tau_c_Pa,
-            e.info.both_criteria ? 1 : 0);
-  }
+  std::string rows;
+  for (const auto &e : events) rows += csv_row(e);
+  fwrite(rows.data(), 1, rows.size(), csv_);
   fflush(csv_);
 }
 
@@ -371,33 +426,44 @@ void FixSoftbondCracks::write_bond_vtk() {
 }
 
 double FixSoftbondCracks::compute_vector(int k) {
-  const SoftbondRuntime &rt = SoftbondRuntime::instance();
-  double local[2] = {double(rt.bonds_intact), double(rt.bonds_softening)}, global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
+  collect();
   switch (k) {
     case 0:
-      return global[0];
+      return bonds_intact_;
     case 1:
-      return global[1];
+      return bonds_softening_;
     case 2:
       return n_tensile_;
     case 3:
       return n_shear_;
     case 4:
       return n_tensile_ + n_shear_;
+    case 5:
+      return double(SoftbondRuntime::instance().installed_last);
     default:
-      return double(rt.installed_last);
+      return n_ties_;
   }
 }
 
+// Restart record: {n_tensile, n_shear, step, time_s, n_ties, n_events,
+// events (kPacked doubles each)}.  Collective: write_restart runs on every
+// rank; only rank 0 writes.
 void FixSoftbondCracks::write_restart(FILE *fp) {
+  collect();
   if (comm->me != 0) return;
-  const double list[5] = {n_tensile_, n_shear_, double(update->ntimestep), sim_time_s(), n_ties_};
-  const int size = sizeof(list);
+  std::vector<double> list = {n_tensile_,     n_shear_, double(update->ntimestep), sim_time_s(),
+                              n_ties_,        double(all_.size())};
+  list.resize(kRestartHead + all_.size() * kPacked);
+  for (size_t e = 0; e < all_.size(); ++e) pack(all_[e], &list[kRestartHead + e * kPacked]);
+  const int size = static_cast<int>(list.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
-  fwrite(list, sizeof(list), 1, fp);
+  fwrite(list.data(), sizeof(double), list.size(), fp);
 }
 
+// Called after the constructor when a restart file holds this fix's ID.  The
+// table is rewritten to hold exactly the cracks up to the restart step (rows
+// a later, killed run had appended are dropped), and the VTK series
+// continues with them.
 void FixSoftbondCracks::restart(char *buf) {
   const double *list = reinterpret_cast<const double *>(buf);
   n_tensile_ = list[0];
@@ -405,6 +471,33 @@ void FixSoftbondCracks::restart(char *buf) {
   restart_step_ = list[2];
   restart_time_s_ = list[3];
   n_ties_ = list[4];
+  all_.clear();
+  if (comm->me != 0) return;
+  const size_t n = static_cast<size_t>(list[5]);
+  for (size_t e = 0; e < n; ++e) all_.push_back(unpack(&list[kRestartHead + e * kPacked]));
+  if (csv_) rewrite_csv();
+}
+
+// header + all_, written to F.tmp and renamed over F.
+void FixSoftbondCracks::rewrite_csv() {
+  fclose(csv_);
+  csv_ = nullptr;
+  const std::string tmp = csv_path_ + ".tmp";
+  FILE *out = fopen(tmp.c_str(), "w");
+  bool ok = out != nullptr;
+  if (ok) {
+    std::string text = kHeader;
+    for (const BreakEvent &e : all_) text += csv_row(e);
+    ok = fwrite(text.data(), 1, text.size(), out) == text.size();
+    ok = fclose(out) == 0 && ok;
+    ok = ok && std::rename(tmp.c_str(), csv_path_.c_str()) == 0;
+  }
+  if (ok) csv_ = fopen(csv_path_.c_str(), "a");
+  if (!csv_) {
+    const std::string msg = std::string(kStyle) + ": cannot rewrite file '" + csv_path_ +
+                            "' after read_restart: " + std::strerror(errno);
+    error->one(FLERR, msg.c_str());
+  }
 }
 
 }  // namespace softbond

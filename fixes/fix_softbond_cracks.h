@@ -39,13 +39,16 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   void setup(int vflag) override;
   void pre_force(int vflag) override;
   void end_of_step() override;
+  void post_run() override;
   double compute_vector(int n) override;
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
 
  private:
   void parse(int narg, char **arg);
+  void open_outputs();
   void collect();
+  void rewrite_csv();
   void write_csv(const std::vector<BreakEvent> &events);
   void write_crack_vtk();
   void write_bond_vtk();
@@ -56,8 +59,9 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   FILE *csv_ = nullptr;
   std::string vtk_prefix_, bond_prefix_;
   int vtk_every_ = 0, bond_every_ = 0;
-  std::vector<BreakEvent> all_;  // rank 0: every crack so far (for VTK)
+  std::vector<BreakEvent> all_;  // rank 0: every crack so far (VTK, restart)
   double n_tensile_ = 0, n_shear_ = 0;
+  double bonds_intact_ = 0, bonds_softening_ = 0;  // census at the last collect
   double n_ties_ = 0;  // tensile cracks that also met Eq. 2 in the same step
   // LIGGGHTS does not restore the simulation time from a restart file; the
   // fix stores (step, time) and adds the difference to every later crack.

@@ -2,6 +2,7 @@
 
 #include "fix_softbond_cracks.h"
 #include "fix_softbond_energy.h"
+#include "fix_softbond_guard.h"
 #include "fix_damping_local.h"
 #include "fix_softbond_install.h"
 #include "fix_softbond_membrane.h"
@@ -25,6 +26,7 @@ void register_fix_styles(LAMMPS_NS::LAMMPS *lmp) {
   map["softbond/install"] = &create_fix<FixSoftbondInstall>;
   map["softbond/cracks"] = &create_fix<FixSoftbondCracks>;
   map["softbond/energy"] = &create_fix<FixSoftbondEnergy>;
+  map["softbond/guard"] = &create_fix<FixSoftbondGuard>;
   map["softbond/membrane"] = &create_fix<FixSoftbondMembrane>;
 }
 

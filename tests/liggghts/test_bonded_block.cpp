@@ -100,7 +100,8 @@ TEST(BondedBlock, StaysStableAtNinetyPercentOfThePrintedCriticalTimestep) {
                               {"steps", "20000"},
                               {"mu", "0"},
                               {"dt", num(0.9 * crit)},
-                              {"every", "200"}});
+                              {"every", "200"},
+                              {"extra", "dtSafetyAction warn"}});
   const auto rows = read_table(run.file("energy.txt"));
   ASSERT_GT(rows.size(), 90u);
   for (const auto &r : rows)
@@ -112,7 +113,7 @@ TEST(BondedBlock, StaysStableAtNinetyPercentOfThePrintedCriticalTimestep) {
   // steps at 1.0, +9 % at 1.4), and no run up to 1.4 of it diverged.
   EXPECT_LT(max_relative_drift(rows, 5), 0.10);
   EXPECT_NE(run.screen.find("exceeds dtSafety"), std::string::npos)
-      << "0.9 > dtSafety = 0.8: the run is warned about";
+      << "0.9 > dtSafety = 0.8 with dtSafetyAction warn: the run is warned about";
 }
 
 TEST(BondedBlock, PullRecordsTheSameCracksExactlyOnceOnOneAndTwoRanks) {

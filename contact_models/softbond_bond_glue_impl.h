@@ -61,6 +61,31 @@ inline void register_dt_safety_action(::Settings &settings, bool &target) {
   static_cast<DtSafetyActionSetting *>(slot)->registerTarget(target);
 }
 
+// Radius, mass and position of every atom: positive and finite, so that a
+// malformed data file (e.g. a diameter that read_data parsed as 0) stops
+// here, naming the atom, not later in an unrelated style.
+inline void check_atom_values(LAMMPS_NS::LAMMPS *lmp) {
+  LAMMPS_NS::Atom *atom = lmp->atom;
+  double bad[2] = {HUGE_VAL, 0.0}, first[2];  // lowest bad atom ID, its slot
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double r = atom->radius[i], m = atom->rmass[i], *x = atom->x[i];
+    const bool ok = std::isfinite(r) && r > 0.0 && std::isfinite(m) && m > 0.0 &&
+                    std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+    if (!ok && atom->tag[i] < bad[0]) bad[0] = atom->tag[i];
+  }
+  MPI_Allreduce(bad, first, 1, MPI_DOUBLE, MPI_MIN, lmp->world);
+  if (!std::isfinite(first[0])) return;
+  std::ostringstream s;
+  s << "cohesion softbond: atom " << first[0] << " has a radius, mass or position that is "
+    << "zero, negative or not finite";
+  const int i = atom->map_style ? atom->map(static_cast<int>(first[0])) : -1;
+  if (i >= 0 && i < atom->nlocal)
+    s << " (radius " << atom->radius[i] << " m, mass " << atom->rmass[i] << " kg, x "
+      << atom->x[i][0] << " " << atom->x[i][1] << " " << atom->x[i][2] << " m)";
+  s << "; accepted: radius > 0 m, mass > 0 kg, finite x (a truncated or malformed data file?)";
+  lmp->error->all(FLERR, s.str().c_str());
+}
+
 inline void BondGlue::register_settings(::Settings &settings) {
   if (!is_wall_ && lmp_->domain->box_exist) check_newton_and_atom_style(lmp_);
   settings.registerOnOff("moments", moments_, true);
@@ -124,6 +149,7 @@ inline void BondGlue::connect_properties(PropertyRegistry &r) {
 inline void BondGlue::connect(PropertyRegistry &registry) {
   if (is_wall_) return;
   check_newton_and_atom_style(lmp_);
+  check_atom_values(lmp_);
   if (!(dt_safety_ > 0.0 && dt_safety_ <= 2.0)) {
     std::ostringstream s;
     s << "cohesion softbond: dtSafety = " << dt_safety_
@@ -260,10 +286,11 @@ inline BondConstants BondGlue::constants(const PairFrame &f) const {
 }
 
 inline bool BondGlue::try_install(BondHistory &h, const PairFrame &f) {
-  const BondInstallRequest &req = SoftbondRuntime::instance().install;
+  BondInstallRequest &req = SoftbondRuntime::instance().install;
   LAMMPS_NS::Atom *atom = lmp_->atom;
   if (!(atom->mask[f.p1] & req.groupbit) || !(atom->mask[f.p2] & req.groupbit)) return false;
   const double gap = f.k.distance_m - f.r1_m - f.r2_m;
+  req.min_gap_ratio = std::min(req.min_gap_ratio, gap / (0.5 * (f.r1_m + f.r2_m)));  // for errors
   if (gap > req.gap_factor * 0.5 * (f.r1_m + f.r2_m)) return false;  // spec §7.2 step 5
   const int t1 = atom->type[f.p1], t2 = atom->type[f.p2];
   const int id1 = atom->tag[f.p1], id2 = atom->tag[f.p2];

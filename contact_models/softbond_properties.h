@@ -38,7 +38,7 @@ inline Range closed(double lo, double hi) {
 }
 
 inline bool in_range(double x, const Range &r) {
-  if (!(x == x)) return false;  // NaN
+  if (!std::isfinite(x)) return false;  // NaN or infinite
   return (r.lo_inclusive ? x >= r.lo : x > r.lo) && x <= r.hi;
 }
 
@@ -63,7 +63,8 @@ inline void check_pair_values(LAMMPS_NS::LAMMPS *lmp, double **values, const cha
       if (in_range(values[a][b], range)) continue;
       std::ostringstream s;
       s << style << ": " << name << "[" << a << "][" << b << "] = " << values[a][b] << " " << unit
-        << " is out of range; accepted range " << range.text;
+        << (std::isfinite(values[a][b]) ? " is out of range" : " is not a finite number")
+        << "; accepted range " << range.text;
       lmp->error->all(FLERR, s.str().c_str());
     }
   }

@@ -41,6 +41,7 @@ struct BondInstallRequest {
   double gap_factor = 1e-6;  // bond if gap <= gap_factor (R1 + R2)/2 [-]
   uint64_t seed = 0;         // strength seed
   int groupbit = 1;          // both atoms must be in this group
+  double min_gap_ratio = 0;  // smallest gap / ((R1 + R2)/2) of the group's pairs seen [-]
 };
 
 class SoftbondRuntime {

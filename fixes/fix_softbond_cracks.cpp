@@ -185,27 +185,27 @@ FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
 // Opens the table and probes the VTK prefixes on rank 0; every rank stops
 // with the same error if one cannot be written.
 void FixSoftbondCracks::open_outputs() {
-  std::string failed;
+  std::string failed, reason;
   if (comm->me == 0) {
     if (!csv_path_.empty()) {
       std::ifstream probe(csv_path_);
       const bool has_content = append_ && probe.good() && probe.peek() != EOF;
       csv_ = fopen(csv_path_.c_str(), append_ ? "a" : "w");
-      if (!csv_) failed = "file '" + csv_path_ + "': " + std::strerror(errno);
+      if (!csv_) failed = "file '" + csv_path_ + "'", reason = std::strerror(errno);
       else if (!has_content)
         fputs(kHeader, csv_), fflush(csv_);
     }
     for (const std::string *prefix : {&vtk_prefix_, &bond_prefix_}) {
       if (prefix->empty() || !failed.empty()) continue;
       if (!PvdSeries(*prefix).write_empty())
-        failed = "'" + *prefix + ".pvd' (vtk/bonds prefix): " + std::strerror(errno);
+        failed = "'" + *prefix + ".pvd' (vtk/bonds prefix)", reason = std::strerror(errno);
     }
   }
   int bad = failed.empty() ? 0 : 1;
   MPI_Bcast(&bad, 1, MPI_INT, 0, world);
   if (bad) {
-    const std::string msg = std::string(kStyle) + ": cannot open " + failed +
-                            " for writing (does the directory exist and is it writable?)";
+    const std::string msg = std::string(kStyle) + ": cannot open " + failed + " for writing (" +
+                            reason + "; does the directory exist and is it writable?)";
     error->all(FLERR, msg.c_str());
   }
   if (!vtk_prefix_.empty()) crack_series_ = new PvdSeries(vtk_prefix_);

@@ -1,4 +1,4 @@
-// fix ID group softbond/install [gap g] [seed s]
+// fix ID group softbond/install [gap g] [seed s] [allowNone yes|no]
 //
 // Installs softbond parallel bonds on the next force evaluation (the setup
 // of the next run) between every pair of atoms of the group whose surface
@@ -8,6 +8,8 @@
 // (seed, lower atom ID, higher atom ID).
 //   gap  g [-]  default 1e-6, accepted range [0, 0.04]
 //   seed s [-]  default 4711, accepted range >= 0 (integer)
+//   allowNone   default no: installing 0 bonds stops the run with an error
+//               naming the smallest surface gap found; yes accepts it
 // Usage: define the fix, `run 0`, then unfix (or leave it: it acts once).
 #ifndef SOFTBOND_FIX_SOFTBOND_INSTALL_H
 #define SOFTBOND_FIX_SOFTBOND_INSTALL_H
@@ -25,9 +27,13 @@ class FixSoftbondInstall : public LAMMPS_NS::Fix {
   double compute_scalar() override;
 
  private:
+  void check_installed_any();
+
   double gap_factor_ = 1e-6;
   long long seed_ = 4711;
   bool done_ = false;
+  bool allow_none_ = false;
+  bool installed_checked_ = false;
   double installed_ = 0.0;
 };
 

@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <iostream>
 #include <sstream>
@@ -228,4 +230,109 @@ TEST(BadInput, UnknownInstallKeywordStopsBeforeFirstStepNamingKeywordAndAccepted
   expect_rejected_before_first_step(
       bad_input({{"install", "bogus 1"}}),
       {"fix softbond/install", "unknown keyword 'bogus'", "accepted keywords: gap seed"});
+}
+
+TEST(BadInput, BadAllowNoneValueStopsBeforeFirstStepNamingValueAndAcceptedValues) {
+  expect_rejected_before_first_step(
+      bad_input({{"install", "allowNone maybe"}}),
+      {"fix softbond/install", "allowNone = 'maybe'", "accepted values: yes no"});
+}
+
+// --- runs that would finish quietly with nothing or garbage (issue 10) -----
+
+namespace {
+
+// Non-zero exit, the ERROR line holds every part, no run finished.
+void expect_stopped_in_setup(const SceneRun &run, std::initializer_list<std::string> parts) {
+  EXPECT_NE(run.exit_code, 0) << run.screen;
+  const std::string line = error_line(run.screen);
+  ASSERT_FALSE(line.empty()) << "no ERROR line:\n" << run.screen;
+  for (const std::string &part : parts)
+    EXPECT_NE(line.find(part), std::string::npos) << "'" << part << "' not in: " << line;
+  EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 0) << run.screen;
+  EXPECT_FALSE(std::filesystem::exists(run.file("motion.txt")));
+  std::cout << "[ message  ] " << line << "\n";
+}
+
+}  // namespace
+
+TEST(BadInput, InstallingZeroBondsStopsNamingTheReasonAndTheSmallestGap) {
+  // Diameters 1.99 mm 2 mm apart: gap 10 um = 0.0100503 (R1 + R2)/2 > 1e-6.
+  expect_stopped_in_setup(
+      bad_input({{"atomprops", "set atom * diameter 0.00199 density 2630"}}),
+      {"fix softbond/install: installed 0 bonds", "gap = 1e-06",
+       "smallest surface gap found is 0.0100503 (R1 + R2)/2", "allowNone yes"});
+}
+
+TEST(BadInput, InstallingZeroBondsWithNoPairInRangeSaysSo) {
+  // 1.9 mm spheres 2 mm apart lie outside the neighbour cutoff.
+  expect_stopped_in_setup(bad_input({{"atomprops", "set atom * diameter 0.0019 density 2630"}}),
+                          {"installed 0 bonds", "no pair of the group is within the neighbour"});
+}
+
+TEST(BadInput, AllowNoneYesAcceptsZeroBonds) {
+  const SceneRun run = bad_input({{"atomprops", "set atom * diameter 0.00199 density 2630"},
+                                  {"install", "allowNone yes"}});
+  EXPECT_EQ(run.exit_code, 0) << run.screen;
+  EXPECT_NE(run.screen.find("installed 0 bonds"), std::string::npos);
+  EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 2) << run.screen;
+}
+
+TEST(BadInput, InfinitePropertyValueStopsBeforeFirstStepNamingTheProperty) {
+  // 1e400 overflows to inf in LIGGGHTS's number parser, which accepts it.
+  expect_rejected_before_first_step(
+      two_particle({{"sigma", "1e400"}}),
+      {"cohesion softbond", "bondTensileStrength[1][1] = inf Pa", "is not a finite number",
+       "accepted range > 0"});
+  expect_rejected_before_first_step(two_particle({{"Ec", "1e400"}}),
+                                    {"model pfc/linear", "pfcContactModulus[1][1] = inf Pa"});
+}
+
+TEST(BadInput, NanPropertyTextIsRejectedByLiggghtsBeforeFirstStep) {
+  // fix property/global rejects the text itself (its message names no property).
+  expect_rejected_before_first_step(two_particle({{"sigma", "nan"}}),
+                                    {"Expected floating point parameter"});
+}
+
+TEST(BadInput, UnwritableCrackTableOrVtkDirectoryStopsAtTheFixCommand) {
+  expect_rejected_before_first_step(
+      bad_input({{"cracksfix", "fix cr all softbond/cracks file no-such-dir/cracks.csv"}}),
+      {"fix softbond/cracks: cannot open file 'no-such-dir/cracks.csv' for writing",
+       "No such file or directory"});
+  expect_rejected_before_first_step(
+      bad_input({{"cracksfix", "fix cr all softbond/cracks vtk no-such-dir/cracks 10"}}),
+      {"fix softbond/cracks: cannot open 'no-such-dir/cracks.pvd'", "for writing"});
+}
+
+namespace {
+
+// block.data of a 2x2x2-cell block (32 spheres), edited by `edit`, read back.
+SceneRun block_from_edited_data(const std::function<std::string(const std::string &)> &edit) {
+  const SceneRun made = run_scene("block.in", {{"mode", "make"}, {"cells", "2"}});
+  EXPECT_EQ(made.exit_code, 0) << made.screen;
+  const std::string text = softbond_test::read_text(made.file("block.data"));
+  std::ofstream(made.file("block.data"), std::ios::trunc) << edit(text);
+  return softbond_test::run_scene_in(
+      made.dir, "block.in", {{"mode", "vibrate"}, {"cells", "2"}, {"fromdata", "1"}, {"steps", "10"}});
+}
+
+}  // namespace
+
+TEST(BadInput, TruncatedDataFileStopsNamingTheEndOfTheFile) {
+  const SceneRun run = block_from_edited_data([](const std::string &t) {
+    return t.substr(0, t.size() / 3);  // cut inside the Atoms section
+  });
+  expect_stopped_in_setup(run, {"Unexpected end of data file"});
+}
+
+TEST(BadInput, MalformedDiameterInDataFileStopsNamingTheAtom) {
+  // read_data parses "abc" as diameter 0 and goes on; cohesion softbond stops.
+  const SceneRun run = block_from_edited_data([](std::string t) {
+    const size_t atoms = t.find("\nAtoms");
+    const size_t line = t.find("\n1 1 ", atoms);
+    const size_t start = line + 5, end = t.find(' ', start);
+    return t.replace(start, end - start, "abc");
+  });
+  expect_stopped_in_setup(run, {"cohesion softbond: atom 1", "radius 0 m", "accepted: radius > 0 m",
+                                "malformed data file"});
 }

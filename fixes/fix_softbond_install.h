@@ -2,7 +2,7 @@
 //
 // Installs softbond parallel bonds on the next force evaluation (the setup
 // of the next run) between every pair of atoms of the group whose surface
-// gap is at most g (R1 + R2)/2 (model-spec.md §7.2 step 5).  Pairs that come
+// gap is at most g (R1 + R2)/2 (PFC's parallel-bond installation).  Pairs that come
 // into contact later are never bonded.  Strengths are drawn per bond from
 // the Gaussians of the cohesion softbond properties, seeded from
 // (seed, lower atom ID, higher atom ID).

@@ -188,6 +188,7 @@ TEST(TwoParticleBond, PairThatTouchesOnlyAfterInstallationGetsNoBond) {
   // 1 um apart at installation (tolerance 1e-6 (R1+R2)/2 = 1 nm), then pushed
   // 1 um into overlap and pulled back: only the point contact acts.
   const SceneRun run = two_particle({{"motion", "approach"},
+                                     {"install", "allowNone yes"},
                                      {"gap0", "1e-6"},
                                      {"rate", "0.01"},
                                      {"steps", "4000"},

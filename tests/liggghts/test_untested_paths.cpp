@@ -165,3 +165,52 @@ TEST(UntestedPaths, InstalledStrengthsHaveTheRequestedMeanAndSpread) {
               << "\n";
   }
 }
+
+// --- optional bond properties in a running scene ----------------------------
+
+TEST(UntestedPaths, BondRadiusMultiplierScalesTheWholeEnvelopeByItsSquare) {
+  // lambda = 0.5: A, k_l and F_max scale by lambda^2; delta1, delta_c do not.
+  const double lambda = 0.5, s = lambda * lambda;
+  const auto rows = motion({{"motion", "pull"}, {"lambda", "0.5"}, {"steps", "12000"}});
+  ASSERT_GT(rows.size(), 1000u);
+  double max_err = 0.0, peak = 0.0;
+  for (const auto &r : rows) {
+    max_err = std::max(max_err, std::fabs(-r[kFx] - s * envelope(r[kDist] - 2 * R)));
+    peak = std::max(peak, -r[kFx]);
+  }
+  EXPECT_LT(max_err, 1e-6 * s * Fmax);  // as the lambda = 1 pull test
+  EXPECT_NEAR(peak, s * Fmax, 1e-3 * s * Fmax) << "peak within one output interval of F_max";
+}
+
+TEST(UntestedPaths, BondMomentFactorHalfDoublesTheBendingAngleAtBreak) {
+  // Eq. 1 with delta_n = 0: beta R theta = delta_c; the moment k_n I theta is
+  // unchanged by beta.  Bent at 10 rad/s, dt = 1e-7 s: 1e-6 rad per step.
+  const auto rows = motion({{"motion", "bend"}, {"rate", "10"}, {"beta", "0.5"},
+                            {"steps", "25000"}, {"every", "1"}});
+  const double theta_break = deltac / (0.5 * R);
+  double last_loaded = -1;
+  for (const auto &r : rows)
+    if (r[kTz] != 0.0) last_loaded = r[kStep];
+  EXPECT_NEAR(last_loaded * 1e-6, theta_break, 2e-6) << "breaks within 2 steps of the closed form";
+  const double knI = Eb / (2 * R) * kPi * R * R * R * R / 4;
+  for (const auto &r : rows)
+    if (r[kStep] == 10000) EXPECT_NEAR(-r[kTz], knI * 0.01, 1e-9 * knI * theta_break);
+}
+
+TEST(UntestedPaths, BondFrictionAngleLowersTheShearStrengthUnderTension) {
+  // Pulled at 2 mm/s and sheared at 10 mm/s: Eq. 2 with the Coulomb strength
+  // ks u = A (tau_c - sigma tan(phi)), sigma = k_l delta_n / A, breaks at
+  // t = tau_c A / (ks v_shear + k_l v_pull tan(phi)).
+  const double tau_c = 5e6, A = kPi * R * R, ks = kl / 4.0;
+  for (const double phi : {30.0, 0.0}) {
+    const auto rows = motion({{"motion", "pullshear"}, {"tau", "5e6"}, {"rate", "0.01"},
+                              {"phi", std::to_string(phi)}, {"steps", "3000"}, {"every", "1"}});
+    const double tan_phi = std::tan(phi * kPi / 180);
+    const double t_break = tau_c * A / (ks * 0.01 + kl * 0.002 * tan_phi);
+    double last_loaded = -1;
+    for (const auto &r : rows)
+      if (r[kFy] != 0.0) last_loaded = r[kStep];
+    // 1 %: the stretch carries (u/d)^2 ~ 1e-4 of geometry, u ~ the tilt of the plane.
+    EXPECT_NEAR(last_loaded * 1e-7, t_break, 0.01 * t_break) << "phi " << phi;
+  }
+}

@@ -214,3 +214,30 @@ TEST(UntestedPaths, BondFrictionAngleLowersTheShearStrengthUnderTension) {
     EXPECT_NEAR(last_loaded * 1e-7, t_break, 0.01 * t_break) << "phi " << phi;
   }
 }
+
+TEST(UntestedPaths, BondAcrossAPeriodicBoundaryOnTwoRanksPullsLikeTheOpenPair) {
+  // Periodic box [-0.02, 0.02]^3 split at x = 0 on 2 ranks: particle 1 at
+  // x = 0.0185 (rank 1), particle 2 wrapped to x = -0.0195 (rank 0), so the
+  // bond crosses both the periodic and the rank boundary.  Reference: the
+  // same pull of an open pair on 1 rank.
+  const Vars pull = {{"motion", "pull"}, {"steps", "12000"}, {"every", "10"}};
+  const auto open = motion(pull);
+  Vars periodic = pull;
+  periodic.insert(periodic.end(),
+                  {{"bnd", "p"}, {"shift", "0.0185"}, {"px", "2"}, {"py", "1"}, {"pz", "1"}});
+  const SceneRun two = run_scene("two_particle.in", periodic, 2);
+  ASSERT_EQ(two.exit_code, 0) << two.screen.substr(0, 4000);
+  EXPECT_NE(two.screen.find("2 by 1 by 1"), std::string::npos);
+  EXPECT_NE(two.screen.find("installed 1 bonds"), std::string::npos);
+  const auto rows = read_table(two.file("motion.txt"));
+  ASSERT_EQ(rows.size(), open.size());
+  int loaded = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    // 1e-9 F_max: the stretch differs by the round-off of the shifted and
+    // wrapped coordinates (~1e-18 m of 1e-5 m).
+    EXPECT_NEAR(rows[k][kFx], open[k][kFx], 1e-9 * Fmax) << rows[k][kStep];
+    loaded += open[k][kFx] != 0.0;
+  }
+  EXPECT_GT(loaded, 900) << "the bond carried load before it broke";
+  EXPECT_LT(loaded, int(rows.size())) << "and broke";
+}

@@ -146,10 +146,10 @@ constexpr const char *kHeader =
 // One CSV row, newline included.
 std::string csv_row(const BreakEvent &e) {
   char buf[640];
-  int n = snprintf(buf, sizeof(buf), "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,",
-                   (long long)e.step, e.time_s, e.id1, e.id2, e.mode, e.position_m[0],
-                   e.position_m[1], e.position_m[2], e.normal[0], e.normal[1], e.normal[2],
-                   e.radius_m);
+  int n =
+      snprintf(buf, sizeof(buf), "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,",
+               (long long)e.step, e.time_s, e.id1, e.id2, e.mode, e.position_m[0], e.position_m[1],
+               e.position_m[2], e.normal[0], e.normal[1], e.normal[2], e.radius_m);
   snprintf(buf + n, sizeof(buf) - n,
            "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g,%d,%.12g\n",
            e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
@@ -191,7 +191,8 @@ void FixSoftbondCracks::open_outputs() {
       std::ifstream probe(csv_path_);
       const bool has_content = append_ && probe.good() && probe.peek() != EOF;
       csv_ = fopen(csv_path_.c_str(), append_ ? "a" : "w");
-      if (!csv_) failed = "file '" + csv_path_ + "'", reason = std::strerror(errno);
+      if (!csv_)
+        failed = "file '" + csv_path_ + "'", reason = std::strerror(errno);
       else if (!has_content)
         fputs(kHeader, csv_), fflush(csv_);
     }
@@ -311,7 +312,7 @@ void FixSoftbondCracks::post_run() { collect(); }
 // pending counts (and of the bond census); the gather only if a bond broke.
 void FixSoftbondCracks::collect() {
   SoftbondRuntime &rt = SoftbondRuntime::instance();
-  double local[6] = {double(rt.breaks.size()), 0, 0, 0, double(rt.bonds_intact),
+  double local[6] = {double(rt.breaks.size()),  0, 0, 0, double(rt.bonds_intact),
                      double(rt.bonds_softening)};
   for (const BreakEvent &e : rt.breaks) {
     local[e.mode == 1 ? 1 : 2] += 1.0;
@@ -451,8 +452,8 @@ double FixSoftbondCracks::compute_vector(int k) {
 void FixSoftbondCracks::write_restart(FILE *fp) {
   collect();
   if (comm->me != 0) return;
-  std::vector<double> list = {n_tensile_,     n_shear_, double(update->ntimestep), sim_time_s(),
-                              n_ties_,        double(all_.size())};
+  std::vector<double> list = {n_tensile_,   n_shear_, double(update->ntimestep),
+                              sim_time_s(), n_ties_,  double(all_.size())};
   list.resize(kRestartHead + all_.size() * kPacked);
   for (size_t e = 0; e < all_.size(); ++e) pack(all_[e], &list[kRestartHead + e * kPacked]);
   const int size = static_cast<int>(list.size() * sizeof(double));

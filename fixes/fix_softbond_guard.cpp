@@ -57,8 +57,8 @@ void FixSoftbondGuard::check_atoms() {
   }
   MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, world);
   const long long step = update->ntimestep;
-  const std::string since =
-      atoms_ < 0 ? " (set-up of the run)" : " (previous check: step " + std::to_string(checked_) + ")";
+  const std::string since = atoms_ < 0 ? " (set-up of the run)"
+                                       : " (previous check: step " + std::to_string(checked_) + ")";
   if (global[1] > 0.0) {
     MPI_Allreduce(&local[2], &global[2], 1, MPI_DOUBLE, MPI_MIN, world);
     std::ostringstream s;
@@ -72,8 +72,8 @@ void FixSoftbondGuard::check_atoms() {
   const double expected = atoms_ < 0 ? global[0] : atoms_;
   if (global[0] < expected) {
     std::ostringstream s;
-    s << kStyle << ": step " << step << since << ": " << expected - global[0] << " of "
-      << expected << " atoms lost (they left a fixed boundary); the run has diverged or the "
+    s << kStyle << ": step " << step << since << ": " << expected - global[0] << " of " << expected
+      << " atoms lost (they left a fixed boundary); the run has diverged or the "
       << "box is too small: reduce the timestep or check the loading";
     error->all(FLERR, s.str().c_str());
   }

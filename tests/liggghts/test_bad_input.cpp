@@ -91,10 +91,9 @@ TEST(BadInput, ScenesWithoutBadValuesRunBothRunsToCompletion) {
 
 TEST(BadInput, MissingShearStrengthStopsBeforeFirstStepNamingPropertyAndRange) {
   // bond_properties.in defines bondShearStrength as fix b5.
-  expect_rejected_before_first_step(
-      bad_input({{"omit", "b5"}}),
-      {"cohesion softbond", "required property 'bondShearStrength'", "is missing",
-       "accepted range > 0"});
+  expect_rejected_before_first_step(bad_input({{"omit", "b5"}}),
+                                    {"cohesion softbond", "required property 'bondShearStrength'",
+                                     "is missing", "accepted range > 0"});
 }
 
 TEST(BadInput, ZeroTensileStrengthStopsBeforeFirstStepNamingPropertyValueAndRange) {
@@ -200,16 +199,15 @@ TEST(BadInput, AtomStyleWithoutRadiusAndOmegaStopsBeforeFirstStepNamingStyleAndA
 }
 
 TEST(BadInput, NewtonOnStopsBeforeFirstStepNamingSettingValueAndAcceptedValue) {
-  expect_rejected_before_first_step(
-      bad_input({{"newton", "on"}}),
-      {"cohesion softbond", "newton pair = on", "accepted: off"});
+  expect_rejected_before_first_step(bad_input({{"newton", "on"}}),
+                                    {"cohesion softbond", "newton pair = on", "accepted: off"});
 }
 
 TEST(BadInput, UnknownPairStyleKeywordStopsBeforeFirstStepNamingKeywordAndAcceptedKeywords) {
-  expect_rejected_before_first_step(
-      two_particle({{"extra", "bogus on"}}),
-      {"pair_style gran cohesion softbond", "unknown keyword 'bogus'", "accepted keywords:",
-       " moments ", " shearFailure ", " softening", " elasticUnloading ", " dtSafety "});
+  expect_rejected_before_first_step(two_particle({{"extra", "bogus on"}}),
+                                    {"pair_style gran cohesion softbond", "unknown keyword 'bogus'",
+                                     "accepted keywords:", " moments ", " shearFailure ",
+                                     " softening", " elasticUnloading ", " dtSafety "});
 }
 
 // --- fix softbond/install -------------------------------------------------
@@ -258,10 +256,9 @@ void expect_stopped_in_setup(const SceneRun &run, std::initializer_list<std::str
 
 TEST(BadInput, InstallingZeroBondsStopsNamingTheReasonAndTheSmallestGap) {
   // Diameters 1.99 mm 2 mm apart: gap 10 um = 0.0100503 (R1 + R2)/2 > 1e-6.
-  expect_stopped_in_setup(
-      bad_input({{"atomprops", "set atom * diameter 0.00199 density 2630"}}),
-      {"fix softbond/install: installed 0 bonds", "gap = 1e-06",
-       "smallest surface gap found is 0.0100503 (R1 + R2)/2", "allowNone yes"});
+  expect_stopped_in_setup(bad_input({{"atomprops", "set atom * diameter 0.00199 density 2630"}}),
+                          {"fix softbond/install: installed 0 bonds", "gap = 1e-06",
+                           "smallest surface gap found is 0.0100503 (R1 + R2)/2", "allowNone yes"});
 }
 
 TEST(BadInput, InstallingZeroBondsWithNoPairInRangeSaysSo) {
@@ -271,8 +268,8 @@ TEST(BadInput, InstallingZeroBondsWithNoPairInRangeSaysSo) {
 }
 
 TEST(BadInput, AllowNoneYesAcceptsZeroBonds) {
-  const SceneRun run = bad_input({{"atomprops", "set atom * diameter 0.00199 density 2630"},
-                                  {"install", "allowNone yes"}});
+  const SceneRun run = bad_input(
+      {{"atomprops", "set atom * diameter 0.00199 density 2630"}, {"install", "allowNone yes"}});
   EXPECT_EQ(run.exit_code, 0) << run.screen;
   EXPECT_NE(run.screen.find("installed 0 bonds"), std::string::npos);
   EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 2) << run.screen;
@@ -280,10 +277,9 @@ TEST(BadInput, AllowNoneYesAcceptsZeroBonds) {
 
 TEST(BadInput, InfinitePropertyValueStopsBeforeFirstStepNamingTheProperty) {
   // 1e400 overflows to inf in LIGGGHTS's number parser, which accepts it.
-  expect_rejected_before_first_step(
-      two_particle({{"sigma", "1e400"}}),
-      {"cohesion softbond", "bondTensileStrength[1][1] = inf Pa", "is not a finite number",
-       "accepted range > 0"});
+  expect_rejected_before_first_step(two_particle({{"sigma", "1e400"}}),
+                                    {"cohesion softbond", "bondTensileStrength[1][1] = inf Pa",
+                                     "is not a finite number", "accepted range > 0"});
   expect_rejected_before_first_step(two_particle({{"Ec", "1e400"}}),
                                     {"model pfc/linear", "pfcContactModulus[1][1] = inf Pa"});
 }
@@ -313,7 +309,8 @@ SceneRun block_from_edited_data(const std::function<std::string(const std::strin
   const std::string text = softbond_test::read_text(made.file("block.data"));
   std::ofstream(made.file("block.data"), std::ios::trunc) << edit(text);
   return softbond_test::run_scene_in(
-      made.dir, "block.in", {{"mode", "vibrate"}, {"cells", "2"}, {"fromdata", "1"}, {"steps", "10"}});
+      made.dir, "block.in",
+      {{"mode", "vibrate"}, {"cells", "2"}, {"fromdata", "1"}, {"steps", "10"}});
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
 // fix softbond/cracks record (issue 10 item 4): resuming from a periodic
 // restart file written before the end of a run, on 1 or 2 ranks, gives a
 // crack table with no duplicated and no missing row, counts equal to the
-// table and VTK frames with the cracks from before the restart; f_ID[6] is the installed-bond count and f_ID[7] the
-// ties; the bending_share column is R|theta| / (delta_n + R|theta|).
+// table and VTK frames with the cracks from before the restart; f_ID[6] is the installed-bond count
+// and f_ID[7] the ties; the bending_share column is R|theta| / (delta_n + R|theta|).
 #include <gtest/gtest.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -119,7 +119,8 @@ TEST(CrackRecord, ResumingFromAnEarlierRestartFileOnTwoRanksKeepsEveryCrackExact
 
 TEST(CrackRecord, VectorSixIsTheInstalledCountAndSevenTheTiesOfTheTable) {
   // tau = sigma: measured 16 ties in 8000 steps (Eq. 1 and 2 met in one step).
-  const SceneRun run = run_scene("block.in", {{"mode", "pull"}, {"steps", "8000"}, {"tau", "15e6"}});
+  const SceneRun run =
+      run_scene("block.in", {{"mode", "pull"}, {"steps", "8000"}, {"tau", "15e6"}});
   ASSERT_EQ(run.exit_code, 0) << run.screen.substr(0, 4000);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(run.screen, m, std::regex("installed ([0-9]+) bonds")));

@@ -58,8 +58,8 @@ void expect_error_naming(const SceneRun &run, std::initializer_list<std::string>
 
 // 3x3x3-cell block (108 spheres): its critical step, probed with dt = 0.
 double block_critical_step() {
-  const SceneRun probe = run_scene("block.in", {{"mode", "pull"}, {"cells", "3"}, {"steps", "0"},
-                                                {"dt", "0"}});
+  const SceneRun probe =
+      run_scene("block.in", {{"mode", "pull"}, {"cells", "3"}, {"steps", "0"}, {"dt", "0"}});
   EXPECT_EQ(probe.exit_code, 0) << probe.screen.substr(0, 4000);
   return printed_critical_step(probe.screen);
 }
@@ -110,11 +110,11 @@ TEST(Guard, CheckIsRedoneAtEveryRunAndCountsAWallDefinedAfterTheFirstRun) {
   const double crit = std::sqrt(4.0 / 3.0 * kPi * R * R * R * rho / (kPi * R * Ec));
   // 0.9 x crit: above dtSafety 0.8 only with the wall's stiffness counted.
   const SceneRun run = run_scene("guard_wall.in", {{"dt2", num(0.9 * crit)}});
-  expect_error_naming(run, {"timestep", "exceeds dtSafety = 0.8", "critical time step",
-                            "dtSafetyAction warn"});
+  expect_error_naming(
+      run, {"timestep", "exceeds dtSafety = 0.8", "critical time step", "dtSafetyAction warn"});
   EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 1) << "the second run never ran";
-  const SceneRun raised = run_scene("guard_wall.in", {{"dt2", num(0.9 * crit)},
-                                                      {"extra", "dtSafety 1.0"}});
+  const SceneRun raised =
+      run_scene("guard_wall.in", {{"dt2", num(0.9 * crit)}, {"extra", "dtSafety 1.0"}});
   EXPECT_EQ(raised.exit_code, 0) << "dtSafety 1.0 accepts 0.9 of it:\n" << raised.screen;
 }
 

@@ -22,18 +22,35 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Scene defaults (tests/liggghts/scenes/bond_properties.in, two_particle.in).
-constexpr double R = 1e-3;                          // radii [m]
-constexpr double Ec = 20e9, Eb = 20e9;              // point and bond moduli [Pa]
-constexpr double sigma_c = 15e6, chi = 6.67;        // strength [Pa], softening [-]
-constexpr double kn = kPi * R * R * Ec / (2 * R);   // point contact [N/m]
-constexpr double kl = Eb / (2 * R) * kPi * R * R;   // bond k_l = knbar A [N/m]
-constexpr double Fmax = sigma_c * kPi * R * R;      // [N]
-constexpr double delta1 = Fmax / kl;                // [m]
-constexpr double deltac = delta1 * (1 + chi);       // Ma & Huang Eq. 3 [m]
+constexpr double R = 1e-3;                         // radii [m]
+constexpr double Ec = 20e9, Eb = 20e9;             // point and bond moduli [Pa]
+constexpr double sigma_c = 15e6, chi = 6.67;       // strength [Pa], softening [-]
+constexpr double kn = kPi * R * R * Ec / (2 * R);  // point contact [N/m]
+constexpr double kl = Eb / (2 * R) * kPi * R * R;  // bond k_l = knbar A [N/m]
+constexpr double Fmax = sigma_c * kPi * R * R;     // [N]
+constexpr double delta1 = Fmax / kl;               // [m]
+constexpr double deltac = delta1 * (1 + chi);      // Ma & Huang Eq. 3 [m]
 
 // Columns of two_particle.in's motion.txt.
-enum Col { kStep = 0, kDist, kFx, kFy, kFz, kTx, kTy, kTz, kF1x, kF1y, kF1z, kT1x, kT1y, kT1z,
-           kDx, kDy, kDz };
+enum Col {
+  kStep = 0,
+  kDist,
+  kFx,
+  kFy,
+  kFz,
+  kTx,
+  kTy,
+  kTz,
+  kF1x,
+  kF1y,
+  kF1z,
+  kT1x,
+  kT1y,
+  kT1z,
+  kDx,
+  kDy,
+  kDz
+};
 
 std::vector<std::vector<double>> motion(const Vars &vars) {
   const SceneRun run = run_scene("two_particle.in", vars);
@@ -51,8 +68,8 @@ double envelope(double delta) {
 
 TEST(UntestedPaths, BondedPairInCompressionCarriesBondAndPointContactInParallel) {
   // Pushed 2 um into overlap and back (motion approach); bonded at d0 = 2R.
-  const auto rows = motion({{"motion", "approach"}, {"rate", "0.01"}, {"steps", "4000"},
-                            {"every", "1"}});
+  const auto rows =
+      motion({{"motion", "approach"}, {"rate", "0.01"}, {"steps", "4000"}, {"every", "1"}});
   ASSERT_GT(rows.size(), 3000u);
   int compressed = 0;
   for (const auto &r : rows) {
@@ -70,8 +87,11 @@ TEST(UntestedPaths, BrokenPairThatComesBackIntoContactFeelsOnlyThePointContact) 
   // Bonded at 1 um overlap, pulled 20 um apart (past delta_c = 11.5 um: the
   // bond breaks) and pushed back to the start (motion approach, rate < 0).
   const double d0 = 2 * R - 1e-6;
-  const auto rows = motion({{"motion", "approach"}, {"gap0", "-1e-6"}, {"rate", "-0.1"},
-                            {"steps", "4000"}, {"every", "1"}});
+  const auto rows = motion({{"motion", "approach"},
+                            {"gap0", "-1e-6"},
+                            {"rate", "-0.1"},
+                            {"steps", "4000"},
+                            {"every", "1"}});
   ASSERT_GT(rows.size(), 3000u);
   bool broken = false;
   int recontact = 0;
@@ -90,8 +110,8 @@ TEST(UntestedPaths, BrokenPairThatComesBackIntoContactFeelsOnlyThePointContact) 
 TEST(UntestedPaths, TorquesOnBothParticlesOfAnUnequalPairBalanceTheForceCouple) {
   // R2 = 2 R1, sheared along y: the contact point is off-centre.  Angular
   // momentum: T1 + T2 + (x2 - x1) x F2 = 0 (F1 = -F2), and T1 != T2.
-  const auto rows = motion({{"motion", "shear"}, {"r2", "0.002"}, {"rate", "0.01"},
-                            {"steps", "2000"}, {"every", "10"}});
+  const auto rows = motion(
+      {{"motion", "shear"}, {"r2", "0.002"}, {"rate", "0.01"}, {"steps", "2000"}, {"every", "10"}});
   ASSERT_GT(rows.size(), 150u);
   double largest = 0.0;
   for (const auto &r : rows) largest = std::max(largest, std::fabs(r[kTz]));
@@ -115,8 +135,11 @@ TEST(UntestedPaths, ElasticUnloadingInSofteningUnloadsWithTheBondStiffness) {
   // d0.  Elastic rule: F = k_l max(0, delta - delta_p), delta_p = delta_max -
   // f_env(delta_max)/k_l; the default secant rule: f_env(delta_max) delta / delta_max.
   for (const bool elastic : {true, false}) {
-    const auto rows = motion({{"motion", "approach"}, {"rate", "-0.025"}, {"steps", "4000"},
-                              {"every", "1"}, {"extra", elastic ? "elasticUnloading on" : ""}});
+    const auto rows = motion({{"motion", "approach"},
+                              {"rate", "-0.025"},
+                              {"steps", "4000"},
+                              {"every", "1"},
+                              {"extra", elastic ? "elasticUnloading on" : ""}});
     ASSERT_GT(rows.size(), 3000u);
     double dmax = 0.0;
     for (const auto &r : rows) dmax = std::max(dmax, r[kDist] - 2 * R);
@@ -129,8 +152,8 @@ TEST(UntestedPaths, ElasticUnloadingInSofteningUnloadsWithTheBondStiffness) {
       if (rows[k][kDist] >= rows[k - 1][kDist] || delta <= 0) continue;  // loading part
       const double f = elastic ? kl * std::max(0.0, delta - dp) : fenv * delta / dmax;
       // 1e-9 Fmax: printed digits and position round-off.
-      EXPECT_NEAR(-rows[k][kFx], f, 1e-9 * Fmax) << (elastic ? "elastic" : "secant") << " step "
-                                                   << rows[k][kStep];
+      EXPECT_NEAR(-rows[k][kFx], f, 1e-9 * Fmax)
+          << (elastic ? "elastic" : "secant") << " step " << rows[k][kStep];
       ++unloading;
     }
     EXPECT_GT(unloading, 1500);
@@ -141,8 +164,8 @@ TEST(UntestedPaths, InstalledStrengthsHaveTheRequestedMeanAndSpread) {
   // The 500-sphere block, every bond drawn (sigma, tau) ~ N(15, 1.5) MPa and
   // N(320, 32) MPa (seed 4711), broken by an affine expansion that stretches
   // every bond alike: the crack table lists the drawn strengths of all bonds.
-  const SceneRun run = run_scene("block.in", {{"mode", "expand"}, {"sigsd", "1.5e6"},
-                                              {"tausd", "32e6"}, {"steps", "3000"}});
+  const SceneRun run = run_scene(
+      "block.in", {{"mode", "expand"}, {"sigsd", "1.5e6"}, {"tausd", "32e6"}, {"steps", "3000"}});
   ASSERT_EQ(run.exit_code, 0) << run.screen.substr(0, 4000);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(run.screen, m, std::regex("installed ([0-9]+) bonds")));
@@ -185,8 +208,8 @@ TEST(UntestedPaths, BondRadiusMultiplierScalesTheWholeEnvelopeByItsSquare) {
 TEST(UntestedPaths, BondMomentFactorHalfDoublesTheBendingAngleAtBreak) {
   // Eq. 1 with delta_n = 0: beta R theta = delta_c; the moment k_n I theta is
   // unchanged by beta.  Bent at 10 rad/s, dt = 1e-7 s: 1e-6 rad per step.
-  const auto rows = motion({{"motion", "bend"}, {"rate", "10"}, {"beta", "0.5"},
-                            {"steps", "25000"}, {"every", "1"}});
+  const auto rows = motion(
+      {{"motion", "bend"}, {"rate", "10"}, {"beta", "0.5"}, {"steps", "25000"}, {"every", "1"}});
   const double theta_break = deltac / (0.5 * R);
   double last_loaded = -1;
   for (const auto &r : rows)
@@ -203,8 +226,12 @@ TEST(UntestedPaths, BondFrictionAngleLowersTheShearStrengthUnderTension) {
   // t = tau_c A / (ks v_shear + k_l v_pull tan(phi)).
   const double tau_c = 5e6, A = kPi * R * R, ks = kl / 4.0;
   for (const double phi : {30.0, 0.0}) {
-    const auto rows = motion({{"motion", "pullshear"}, {"tau", "5e6"}, {"rate", "0.01"},
-                              {"phi", std::to_string(phi)}, {"steps", "3000"}, {"every", "1"}});
+    const auto rows = motion({{"motion", "pullshear"},
+                              {"tau", "5e6"},
+                              {"rate", "0.01"},
+                              {"phi", std::to_string(phi)},
+                              {"steps", "3000"},
+                              {"every", "1"}});
     const double tan_phi = std::tan(phi * kPi / 180);
     const double t_break = tau_c * A / (ks * 0.01 + kl * 0.002 * tan_phi);
     double last_loaded = -1;

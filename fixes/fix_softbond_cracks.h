@@ -6,15 +6,19 @@
 // pairs straddling ranks and across restarts.  Documentation:
 // doc/fix_softbond_cracks.md.
 //   file F      CSV table of cracks (one row per crack, header with units)
-//   append yes  append to an existing table (continuing a restarted run)
+//   append yes  append to an existing table (after read_restart the table is
+//               rewritten from the restart data whatever append says)
 //   vtk P N     every N steps write P_<step>.vtp (all cracks so far, as
 //               points with arrays mode, normal, radius, step, ...) and P.pvd
 //   bonds P N   every N steps write P_<step>.vtp with the intact bonds as
 //               lines (cell arrays softened, damage) and P.pvd
-// One softbond/cracks fix per simulation.
+// Events are gathered only at output steps (thermo, VTK), when a value is
+// read, at restart writes and at the end of a run.  The restart data hold
+// every crack so far.  One softbond/cracks fix per simulation.
 // Global vector (thermo: f_ID[k]): 1 intact bonds, 2 bonds in softening,
 // 3 tensile cracks, 4 shear cracks, 5 all cracks, 6 bonds installed,
 // 7 tensile cracks that met Eq. 2 in the same step (ties, recorded as tensile).
+// CSV column bending_share = Rbar|theta| / (delta_n + Rbar|theta|) [-].
 #ifndef SOFTBOND_FIX_SOFTBOND_CRACKS_H
 #define SOFTBOND_FIX_SOFTBOND_CRACKS_H
 

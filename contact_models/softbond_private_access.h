@@ -1,7 +1,8 @@
 // Access to three private LIGGGHTS members that an extension outside the
 // source tree needs (liggghts-extension-notes.md): Modify::fix_map (to
 // register fix styles), Settings::settings (to name the style in the
-// "unknown keyword" error).  Uses the standard explicit-instantiation rule
+// "unknown keyword" error), Thermo::lostflag (thermo_modify lost, for fix
+// softbond/guard).  Uses the standard explicit-instantiation rule
 // that lets a template argument name a private member.
 #ifndef SOFTBOND_PRIVATE_ACCESS_H
 #define SOFTBOND_PRIVATE_ACCESS_H
@@ -11,6 +12,7 @@
 
 #include "modify.h"
 #include "settings.h"
+#include "thermo.h"
 
 namespace softbond {
 namespace access {
@@ -32,10 +34,17 @@ struct SettingsMap {
   friend type member_of(SettingsMap);
 };
 
+struct ThermoLostFlag {
+  using type = int LAMMPS_NS::Thermo::*;
+  friend type member_of(ThermoLostFlag);
+};
+
 // Defined in src/private_access.cpp, the one translation unit that
 // instantiates the grants.
 std::map<std::string, FixCreatorFn> &fix_map(LAMMPS_NS::Modify &modify);
 std::map<std::string, ::Setting *> &settings_map(::Settings &settings);
+// thermo_modify lost: 0 ignore, 1 warn, 2 error (LIGGGHTS thermo.cpp enum).
+int thermo_lost_flag(LAMMPS_NS::Thermo &thermo);
 
 }  // namespace access
 }  // namespace softbond

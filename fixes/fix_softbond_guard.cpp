@@ -10,6 +10,8 @@
 #include "comm.h"
 #include "error.h"
 #include "output.h"
+#include "softbond_private_access.h"
+#include "thermo.h"
 #include "softbond_timestep_guard.h"
 #include "update.h"
 
@@ -70,12 +72,15 @@ void FixSoftbondGuard::check_atoms() {
   // LIGGGHTS lowers atom->natoms when atoms leave a fixed boundary, so the
   // reference is this fix's own count (insertion only raises it).
   const double expected = atoms_ < 0 ? global[0] : atoms_;
-  if (global[0] < expected) {
+  const int lost = access::thermo_lost_flag(*output->thermo);  // 0 ignore, 1 warn, 2 error
+  if (global[0] < expected && lost > 0) {
     std::ostringstream s;
-    s << kStyle << ": step " << step << since << ": " << expected - global[0] << " of " << expected
-      << " atoms lost (they left a fixed boundary); the run has diverged or the "
-      << "box is too small: reduce the timestep or check the loading";
-    error->all(FLERR, s.str().c_str());
+    s << kStyle << ": step " << step << since << ": " << expected - global[0] << " of "
+      << expected << " atoms lost (they left a fixed boundary); the run has diverged or the "
+      << "box is too small: reduce the timestep or check the loading (or 'thermo_modify lost "
+      << "warn' or 'ignore' to go on)";
+    if (lost == 2) error->all(FLERR, s.str().c_str());
+    if (comm->me == 0) error->warning(FLERR, s.str().c_str());
   }
   atoms_ = global[0];
   checked_ = step;

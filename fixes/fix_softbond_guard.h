@@ -7,7 +7,9 @@
 //    contact_models/softbond_timestep_guard.h (bonds, contacts and walls);
 //  - every kEvery steps and at every thermo step: one MPI_Allreduce of the
 //    atom count and of the number of non-finite positions and forces; an
-//    error names the step when atoms were lost or a value is NaN or infinite.
+//    error names the step when a value is NaN or infinite, or when atoms
+//    were lost (LIGGGHTS deletes atoms leaving a fixed boundary without a
+//    word; the guard applies 'thermo_modify lost error|warn|ignore' to them).
 #ifndef SOFTBOND_FIX_SOFTBOND_GUARD_H
 #define SOFTBOND_FIX_SOFTBOND_GUARD_H
 

@@ -7,6 +7,7 @@ namespace access {
 
 template struct Grant<ModifyFixMap, &LAMMPS_NS::Modify::fix_map>;
 template struct Grant<SettingsMap, &::Settings::settings>;
+template struct Grant<ThermoLostFlag, &LAMMPS_NS::Thermo::lostflag>;
 
 std::map<std::string, FixCreatorFn> &fix_map(LAMMPS_NS::Modify &modify) {
   return *(modify.*member_of(ModifyFixMap()));
@@ -15,6 +16,8 @@ std::map<std::string, FixCreatorFn> &fix_map(LAMMPS_NS::Modify &modify) {
 std::map<std::string, ::Setting *> &settings_map(::Settings &settings) {
   return settings.*member_of(SettingsMap());
 }
+
+int thermo_lost_flag(LAMMPS_NS::Thermo &thermo) { return thermo.*member_of(ThermoLostFlag()); }
 
 }  // namespace access
 }  // namespace softbond

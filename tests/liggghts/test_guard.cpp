@@ -81,17 +81,32 @@ TEST(Guard, TimestepOfThirtyFourCriticalStepsStopsBeforeTheFirstStepNamingStepsA
 TEST(Guard, DtSafetyActionWarnRunsOnAndTheDivergedRunStopsNamingTheStepOfTheLoss) {
   const double crit = block_critical_step();
   ASSERT_GT(crit, 0.0);
-  // thermo_modify lost ignore, as the lab scenes use: only the guard stops it.
+  // thermo_modify lost error (LAMMPS's default): LIGGGHTS deletes atoms that
+  // leave the fixed box and lowers its own count, so only the guard stops it.
   const SceneRun run = run_scene("block.in", {{"mode", "pull"},
                                               {"cells", "3"},
                                               {"steps", "2000"},
                                               {"dt", num(34 * crit)},
-                                              {"extra", "dtSafetyAction warn"},
-                                              {"lost", "ignore"}});
+                                              {"extra", "dtSafetyAction warn"}});
   EXPECT_NE(run.screen.find("WARNING: cohesion softbond: timestep"), std::string::npos);
   // Measured: the block flies apart within the first 100 steps (72 of 108 lost).
-  expect_error_naming(run, {"fix softbond/guard: step 100", "atoms lost", "of 108"});
+  expect_error_naming(run, {"fix softbond/guard: step 100", "atoms lost", "of 108",
+                            "thermo_modify lost"});
   EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 1) << "only run 0 finished";
+}
+
+TEST(Guard, ThermoModifyLostWarnReportsTheLossAndGoesOn) {
+  const double crit = block_critical_step();
+  ASSERT_GT(crit, 0.0);
+  const SceneRun run = run_scene("block.in", {{"mode", "pull"},
+                                              {"cells", "3"},
+                                              {"steps", "200"},
+                                              {"dt", num(34 * crit)},
+                                              {"extra", "dtSafetyAction warn"},
+                                              {"lost", "warn"}});
+  EXPECT_EQ(run.exit_code, 0) << run.screen.substr(0, 4000);
+  EXPECT_NE(run.screen.find("WARNING: fix softbond/guard: step 100"), std::string::npos)
+      << run.screen.substr(0, 4000);
 }
 
 TEST(Guard, WallContactEntersTheCriticalTimestepAsPiREc) {

@@ -113,6 +113,7 @@ TEST(HardCases, OneToTenRadiusPairFollowsItsEnvelopeAndBreaksInTension) {
   const Outcome o = run_case({{"motion", "pull"},
                               {"r2", "1e-4"},
                               {"steps", "12000"},
+                              {"extra", "dtSafetyAction warn"},  // dt = 0.805 of the critical step
                               {"rate", num(pull_rate(chi, r1, r2))}});
   ASSERT_TRUE(all_finite(o.rows));
   EXPECT_EQ(o.n_cracks, 1);

@@ -6,15 +6,19 @@
 // pairs straddling ranks and across restarts.  Documentation:
 // doc/fix_softbond_cracks.md.
 //   file F      CSV table of cracks (one row per crack, header with units)
-//   append yes  append to an existing table (continuing a restarted run)
+//   append yes  append to an existing table (after read_restart the table is
+//               rewritten from the restart data whatever append says)
 //   vtk P N     every N steps write P_<step>.vtp (all cracks so far, as
 //               points with arrays mode, normal, radius, step, ...) and P.pvd
 //   bonds P N   every N steps write P_<step>.vtp with the intact bonds as
 //               lines (cell arrays softened, damage) and P.pvd
-// One softbond/cracks fix per simulation.
+// Events are gathered only at output steps (thermo, VTK), when a value is
+// read, at restart writes and at the end of a run.  The restart data hold
+// every crack so far.  One softbond/cracks fix per simulation.
 // Global vector (thermo: f_ID[k]): 1 intact bonds, 2 bonds in softening,
 // 3 tensile cracks, 4 shear cracks, 5 all cracks, 6 bonds installed,
 // 7 tensile cracks that met Eq. 2 in the same step (ties, recorded as tensile).
+// CSV column bending_share = Rbar|theta| / (delta_n + Rbar|theta|) [-].
 #ifndef SOFTBOND_FIX_SOFTBOND_CRACKS_H
 #define SOFTBOND_FIX_SOFTBOND_CRACKS_H
 
@@ -39,13 +43,16 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   void setup(int vflag) override;
   void pre_force(int vflag) override;
   void end_of_step() override;
+  void post_run() override;
   double compute_vector(int n) override;
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
 
  private:
   void parse(int narg, char **arg);
+  void open_outputs();
   void collect();
+  void rewrite_csv();
   void write_csv(const std::vector<BreakEvent> &events);
   void write_crack_vtk();
   void write_bond_vtk();
@@ -56,8 +63,9 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   FILE *csv_ = nullptr;
   std::string vtk_prefix_, bond_prefix_;
   int vtk_every_ = 0, bond_every_ = 0;
-  std::vector<BreakEvent> all_;  // rank 0: every crack so far (for VTK)
+  std::vector<BreakEvent> all_;  // rank 0: every crack so far (VTK, restart)
   double n_tensile_ = 0, n_shear_ = 0;
+  double bonds_intact_ = 0, bonds_softening_ = 0;  // census at the last collect
   double n_ties_ = 0;  // tensile cracks that also met Eq. 2 in the same step
   // LIGGGHTS does not restore the simulation time from a restart file; the
   // fix stores (step, time) and adds the difference to every later crack.

@@ -18,6 +18,7 @@
 #include "bond_moments.h"
 #include "bond_section.h"
 #include "bond_shear.h"
+#include "frame_projection.h"
 #include "frame_rotation.h"
 #include "math_util.h"
 #include "normal_softening.h"
@@ -75,10 +76,20 @@ inline double bond_normal_update_N(const BondConstants &c, BondHistory &h, doubl
   return force_N;
 }
 
-// Tilt + spin of the stored in-plane vectors to the current plane (spec section 4.4); the
-// rotation is built once for both vectors. n and h.normal_old are unit vectors.
-template <bool Moments>
+// Objective update of the stored in-plane vectors ('rotation exact|project').
+enum class FrameUpdate { Exact, Project };
+
+// Tilt + spin of the stored in-plane vectors to the current plane (spec section 4.4), built
+// once for both vectors: exact (one unit quaternion, frame_rotation.h) or the projection and
+// rescaling of frame_projection.h. n and h.normal_old are unit vectors.
+template <bool Moments, FrameUpdate Update = FrameUpdate::Exact>
 inline void bond_rotate_history(BondHistory &h, const double n[3], double spin_rad) {
+  if (Update == FrameUpdate::Project) {
+    const PlaneProjection p = make_plane_projection(h.normal_old, n, spin_rad);
+    apply_plane_projection(p, h.shear_force_N);
+    if (Moments) apply_plane_projection(p, h.bend_moment_Nm);
+    return;
+  }
   const PlaneRotation r = make_plane_rotation(h.normal_old, n, spin_rad);
   apply_plane_rotation(r, h.shear_force_N);
   if (Moments) apply_plane_rotation(r, h.bend_moment_Nm);
@@ -161,8 +172,10 @@ inline void bond_zero_forces(BondForces &out) {
 
 // One step of the bond law. Moments: bending/twist springs (else zero moments, theta = 0).
 // ShearFailure: Eq. 2 is checked. Softening: chi from c (else chi = 0, the brittle PFC bond that
-// breaks at F_max). Coulomb: shear strength tau_c - sigma tan(phi) instead of tau_c.
-template <bool Moments, bool ShearFailure, bool Softening, bool Coulomb>
+// breaks at F_max). Coulomb: shear strength tau_c - sigma tan(phi) instead of tau_c. Update:
+// the objective rotation of the stored shear force and bending moment.
+template <bool Moments, bool ShearFailure, bool Softening, bool Coulomb,
+          FrameUpdate Update = FrameUpdate::Exact>
 inline BondForces bond_step(const BondConstants &c, BondHistory &h, const BondKinematics &k,
                             Unloading rule) {
   BondForces out;
@@ -172,7 +185,7 @@ inline BondForces bond_step(const BondConstants &c, BondHistory &h, const BondKi
     return out;
   }
   const double *n = k.normal;  // unit by contract (BondKinematics)
-  bond_rotate_history<Moments>(h, n, k.spin_rad);
+  bond_rotate_history<Moments, Update>(h, n, k.spin_rad);
   copy3(n, h.normal_old);
   const double chi = Softening ? c.chi : 0.0;
   const double delta_n_m = k.distance_m - h.ref_distance_m;

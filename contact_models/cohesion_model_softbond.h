@@ -42,6 +42,8 @@ class CohesionModel<COHESION_SOFTBOND> : public CohesionModelBase {
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) { glue_.begin_pass(); }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) { glue_.end_pass(); }
 
+  softbond::glue::BondGlue &glue() { return glue_; }
+
  private:
   softbond::glue::BondGlue glue_;
 };

@@ -8,9 +8,11 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "atom.h"
@@ -83,25 +85,35 @@ struct PairFrame {
 using BondKernel = BondForces (*)(const BondConstants &, BondHistory &, const BondKinematics &,
                                   Unloading);
 
-template <bool M, bool S, bool F, bool C>
+// Kernel variants: effects that are off are compiled out of the per-bond step. Bit 4 of the
+// index: moments, 3: shearFailure, 2: softening, 1: Coulomb strength, 0: rotation project.
+constexpr bool variant_bit(int index, int bit) { return (index >> bit) & 1; }
+template <int Index>
+constexpr FrameUpdate variant_update() {
+  return variant_bit(Index, 0) ? FrameUpdate::Project : FrameUpdate::Exact;
+}
+inline int variant_index(bool moments, bool shear, bool soften, bool coulomb, bool project) {
+  return (moments << 4) | (shear << 3) | (soften << 2) | (coulomb << 1) | int(project);
+}
+constexpr int kVariants = 32;
+
+template <int Index>
 BondForces kernel_instance(const BondConstants &c, BondHistory &h, const BondKinematics &k,
                            Unloading rule) {
-  return bond_step<M, S, F, C>(c, h, k, rule);
+  return bond_step<variant_bit(Index, 4), variant_bit(Index, 3), variant_bit(Index, 2),
+                   variant_bit(Index, 1), variant_update<Index>()>(c, h, k, rule);
 }
 
-// Selects the specialised kernel once at setup: effects that are off are
-// compiled out of the per-bond step.
-inline BondKernel select_kernel(bool moments, bool shear, bool soften, bool coulomb) {
-  static const BondKernel table[16] = {
-      kernel_instance<false, false, false, false>, kernel_instance<false, false, false, true>,
-      kernel_instance<false, false, true, false>,  kernel_instance<false, false, true, true>,
-      kernel_instance<false, true, false, false>,  kernel_instance<false, true, false, true>,
-      kernel_instance<false, true, true, false>,   kernel_instance<false, true, true, true>,
-      kernel_instance<true, false, false, false>,  kernel_instance<true, false, false, true>,
-      kernel_instance<true, false, true, false>,   kernel_instance<true, false, true, true>,
-      kernel_instance<true, true, false, false>,   kernel_instance<true, true, false, true>,
-      kernel_instance<true, true, true, false>,    kernel_instance<true, true, true, true>};
-  return table[(moments << 3) | (shear << 2) | (soften << 1) | int(coulomb)];
+template <int... I>
+constexpr std::array<BondKernel, kVariants> kernel_table(std::integer_sequence<int, I...>) {
+  return {kernel_instance<I>...};
+}
+
+// Selects the specialised kernel once at setup.
+inline BondKernel select_kernel(int variant) {
+  static constexpr std::array<BondKernel, kVariants> table =
+      kernel_table(std::make_integer_sequence<int, kVariants>());
+  return table[variant];
 }
 
 // Per-atom stiffness sums for the critical time step of the first force
@@ -137,6 +149,16 @@ class BondGlue {
                LIGGGHTS::ContactModels::ForceData &i_forces,
                LIGGGHTS::ContactModels::ForceData &j_forces);
 
+  // Fast path of the specialised pair loop (softbond_pair_style.h).
+  bool close_path_ready() const;
+  int history_offset() const { return history_offset_; }
+  void close_bonded(int i, int j, const double delta[3], double rsq, double *contact_history,
+                    int *contact_flags, double *force_i, double *torque_i, double *force_j,
+                    double *torque_j) {
+    (this->*close_)(i, j, delta, rsq, contact_history, contact_flags, force_i, torque_i, force_j,
+                    torque_j);
+  }
+
  private:
   void connect_properties(PropertyRegistry &registry);
   void choose_kernel();
@@ -144,12 +166,31 @@ class BondGlue {
   PairFrame pair_frame(const LIGGGHTS::ContactModels::SurfacesCloseData &d, bool update) const;
   BondConstants constants(const PairFrame &f) const;
   bool try_install(BondHistory &h, const PairFrame &f);
-  void apply(const PairFrame &f, const BondForces &b, LIGGGHTS::ContactModels::ForceData &fi,
-             LIGGGHTS::ContactModels::ForceData &fj) const;
-  void record_break(const PairFrame &f, const BondForces &b, const BondHistory &h) const;
-  void collect_bond(const PairFrame &f, const BondHistory &h) const;
+  PairFrame pair_frame(int i, int j, const double delta[3], double rsq, bool update) const;
+  static void apply(const PairFrame &f, const BondForces &b, double *force_i, double *torque_i,
+                    double *force_j, double *torque_j);
+  void after_step(const PairFrame &f, const BondForces &b, const BondHistory &h);
+  [[gnu::noinline]] void record_break(const PairFrame &f, const BondForces &b,
+                                      const BondHistory &h) const;
+  [[gnu::noinline]] void collect_bond(const PairFrame &f, const BondHistory &h) const;
+
+  // close_bonded of one kernel variant, with frame, law and force application inlined.
+  using CloseBonded = void (BondGlue::*)(int, int, const double *, double, double *, int *,
+                                         double *, double *, double *, double *);
+  template <int Index>
+  [[gnu::flatten]] void close_bonded_variant(int i, int j, const double delta[3], double rsq,
+                                             double *contact_history, int *contact_flags,
+                                             double *force_i, double *torque_i, double *force_j,
+                                             double *torque_j);
+  template <int... I>
+  static constexpr std::array<CloseBonded, kVariants> close_table(
+      std::integer_sequence<int, I...>) {
+    return {&BondGlue::close_bonded_variant<I>...};
+  }
   void add_point_energy(const LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point) const;
+  bool owns_pair(int i, int j) const;
   bool owns_pair(const LIGGGHTS::ContactModels::SurfacesCloseData &d) const;
+  bool owns_pair(const PairFrame &f) const;
   void add_timestep_stiffness(const PairFrame &f, bool bonded, double kn_point, double ks_point);
 
   LAMMPS_NS::LAMMPS *lmp_;
@@ -159,6 +200,7 @@ class BondGlue {
   double dt_safety_ = 0.8;
   BondProperties p_;
   BondKernel kernel_ = nullptr;
+  CloseBonded close_ = nullptr;
   std::vector<PairParams> pair_params_;  // (ntypes+1)^2, row-major by type
   int ntypes1_ = 0;                      // ntypes + 1
   SoftbondRuntime *rt_ = &SoftbondRuntime::instance();

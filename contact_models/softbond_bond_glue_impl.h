@@ -145,8 +145,12 @@ inline void BondGlue::choose_kernel() {
                                         p_.beta[a][b],
                                         p_.chi[a][b],
                                         std::tan(p_.friction_angle_deg[a][b] * kDegToRad)};
-  kernel_ =
-      select_kernel(moments_, shear_failure_, softening_ && any_chi, shear_failure_ && any_phi);
+  const int variant = variant_index(moments_, shear_failure_, softening_ && any_chi,
+                                    shear_failure_ && any_phi, false);
+  kernel_ = select_kernel(variant);
+  static constexpr std::array<CloseBonded, kVariants> close =
+      close_table(std::make_integer_sequence<int, kVariants>());
+  close_ = close[variant];
   rule_ = elastic_unloading_ ? Unloading::Elastic : Unloading::Secant;
 }
 
@@ -198,27 +202,38 @@ inline void BondGlue::end_pass() {
   }
 }
 
-inline bool BondGlue::owns_pair(const SurfacesCloseData &d) const {
+inline bool BondGlue::owns_pair(int i, int j) const {
   // newton off: a pair straddling two ranks is computed on both; count it
   // on one (liggghts-extension-notes.md, "MPI").
-  const int *tag = lmp_->atom->tag;
-  return d.j < lmp_->atom->nlocal || tag[d.i] < tag[d.j];
+  return j < lmp_->atom->nlocal || lmp_->atom->tag[i] < lmp_->atom->tag[j];
+}
+
+inline bool BondGlue::owns_pair(const SurfacesCloseData &d) const { return owns_pair(d.i, d.j); }
+
+inline bool BondGlue::owns_pair(const PairFrame &f) const {
+  return f.i_is_1 ? owns_pair(f.p1, f.p2) : owns_pair(f.p2, f.p1);
 }
 
 inline PairFrame BondGlue::pair_frame(const SurfacesCloseData &d, bool update) const {
+  return pair_frame(d.i, d.j, d.delta, d.rsq, update);
+}
+
+// delta = x_i - x_j, rsq = |delta|^2 as the pair loop computed them.
+inline PairFrame BondGlue::pair_frame(int i, int j, const double delta[3], double rsq,
+                                      bool update) const {
   LAMMPS_NS::Atom *atom = lmp_->atom;
   PairFrame f;
-  f.i_is_1 = atom->tag[d.i] < atom->tag[d.j];
-  f.p1 = f.i_is_1 ? d.i : d.j;
-  f.p2 = f.i_is_1 ? d.j : d.i;
+  f.i_is_1 = atom->tag[i] < atom->tag[j];
+  f.p1 = f.i_is_1 ? i : j;
+  f.p2 = f.i_is_1 ? j : i;
   f.r1_m = atom->radius[f.p1];
   f.r2_m = atom->radius[f.p2];
   const double sign = f.i_is_1 ? -1.0 : 1.0;  // delta = x_i - x_j; x2 - x1 = sign*delta
-  const double dist = std::sqrt(d.rsq);
+  const double dist = std::sqrt(rsq);
   const double scale = sign / dist;
   BondKinematics &k = f.k;
   k.distance_m = dist;
-  for (int a = 0; a < 3; ++a) k.normal[a] = scale * d.delta[a];
+  for (int a = 0; a < 3; ++a) k.normal[a] = scale * delta[a];
   const double half_gap = 0.5 * (dist - f.r1_m - f.r2_m);
   f.arm1_m = f.r1_m + half_gap;
   f.arm2_m = f.r2_m + half_gap;
@@ -270,18 +285,19 @@ inline bool BondGlue::try_install(BondHistory &h, const PairFrame &f) {
 }
 
 // F2 on particle 2, F1 = -F2; T2 = (x_c - x2) x F2 + M, T1 = (x_c - x1) x F1 - M.
-inline void BondGlue::apply(const PairFrame &f, const BondForces &b, ForceData &fi,
-                            ForceData &fj) const {
+// Added to the force and torque of the pair loop's i and j.
+inline void BondGlue::apply(const PairFrame &f, const BondForces &b, double *force_i,
+                            double *torque_i, double *force_j, double *torque_j) {
   const double *n = f.k.normal;
   double nxf[3];
   cross3(n, b.force_on_2_N, nxf);
-  ForceData &f1 = f.i_is_1 ? fi : fj;
-  ForceData &f2 = f.i_is_1 ? fj : fi;
+  double *f1 = f.i_is_1 ? force_i : force_j, *t1 = f.i_is_1 ? torque_i : torque_j;
+  double *f2 = f.i_is_1 ? force_j : force_i, *t2 = f.i_is_1 ? torque_j : torque_i;
   for (int a = 0; a < 3; ++a) {
-    f2.delta_F[a] += b.force_on_2_N[a];
-    f1.delta_F[a] -= b.force_on_2_N[a];
-    f2.delta_torque[a] += -f.arm2_m * nxf[a] + b.moment_Nm[a];
-    f1.delta_torque[a] += -f.arm1_m * nxf[a] - b.moment_Nm[a];
+    f2[a] += b.force_on_2_N[a];
+    f1[a] -= b.force_on_2_N[a];
+    t2[a] += -f.arm2_m * nxf[a] + b.moment_Nm[a];
+    t1[a] += -f.arm1_m * nxf[a] - b.moment_Nm[a];
   }
 }
 
@@ -356,17 +372,48 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
   if (rt.sum_energy && b.broke == BondBreak::None && owns_pair(d))
     rt.bond_elastic_J +=
         bond_elastic_energy_J(c, h, f.k.distance_m - h.ref_distance_m, b.normal_force_N);
-  apply(f, b, i_forces, j_forces);
+  apply(f, b, i_forces.delta_F, i_forces.delta_torque, j_forces.delta_F, j_forces.delta_torque);
   d.has_force_update = true;
+  after_step(f, b, h);
+}
+
+// Break records and bond census of one bonded pair evaluation.
+inline void BondGlue::after_step(const PairFrame &f, const BondForces &b, const BondHistory &h) {
+  SoftbondRuntime &rt = *rt_;
   if (b.broke != BondBreak::None) {
-    if (rt.record_breaks && owns_pair(d)) record_break(f, b, h);
-  } else if (owns_pair(d)) {
+    if (rt.record_breaks && owns_pair(f)) record_break(f, b, h);
+  } else if ((rt.count_bonds || rt.collect_bonds) && owns_pair(f)) {
     if (rt.count_bonds) {
       ++rt.bonds_intact;
       if (h.softened != 0.0) ++rt.bonds_softening;
     }
     if (rt.collect_bonds) collect_bond(f, h);
   }
+}
+
+inline bool BondGlue::close_path_ready() const {
+  const SoftbondRuntime &rt = *rt_;
+  return !is_wall_ && kernel_ && !estimate_dt_ && !rt.install.pending && !rt.sum_energy;
+}
+
+// contact() for a bonded pair that does not touch (kn = ks = 0, kinematics updated), called
+// by the specialised pair loop (softbond_pair_style.h) with the forces and torques of i and j
+// to add to; only while close_path_ready().
+template <int Index>
+inline void BondGlue::close_bonded_variant(int i, int j, const double delta[3], double rsq,
+                                           double *contact_history, int *contact_flags,
+                                           double *force_i, double *torque_i, double *force_j,
+                                           double *torque_j) {
+  double *slot = contact_history + history_offset_;
+  const PairFrame f = pair_frame(i, j, delta, rsq, true);
+  BondHistory h;
+  std::memcpy(&h, slot, sizeof(BondHistory));
+  *contact_flags |= CONTACT_COHESION_MODEL;
+  const BondConstants c = constants(f);
+  const BondForces b = kernel_instance<Index>(c, h, f.k, rule_);
+  std::memcpy(slot, &h, sizeof(BondHistory));
+  apply(f, b, force_i, torque_i, force_j, torque_j);
+  after_step(f, b, h);
 }
 
 // Normal spring of a touching point contact: kn overlap^2 / 2 [J].

@@ -4,7 +4,7 @@
 //
 //   pair_style gran model pfc/linear tangential history cohesion softbond
 //       [moments on|off] [shearFailure on|off] [softening on|off]
-//       [elasticUnloading on|off] [dtSafety f]
+//       [elasticUnloading on|off] [dtSafety f] [rotation exact|project]
 //
 // Documentation: doc/cohesion_softbond.md (properties, history, outputs).
 #ifdef COHESION_MODEL

@@ -198,6 +198,7 @@ class BondGlue {
   int history_offset_ = -1;
   bool moments_ = true, shear_failure_ = true, softening_ = true, elastic_unloading_ = false;
   double dt_safety_ = 0.8;
+  int rotation_ = 0;  // 'rotation': 0 exact (quaternion), 1 project
   BondProperties p_;
   BondKernel kernel_ = nullptr;
   CloseBonded close_ = nullptr;

@@ -60,6 +60,7 @@ inline void BondGlue::register_settings(::Settings &settings) {
   settings.registerOnOff("softening", softening_, true);
   settings.registerOnOff("elasticUnloading", elastic_unloading_, false);
   settings.registerDoubleSetting("dtSafety", dt_safety_, 0.8);
+  register_choice(settings, kCohesionStyle, "rotation", {"exact", "project"}, rotation_, 0);
   if (!is_wall_) register_unknown_keyword_guard(settings, kCohesionStyle);
 }
 
@@ -146,7 +147,7 @@ inline void BondGlue::choose_kernel() {
                                         p_.chi[a][b],
                                         std::tan(p_.friction_angle_deg[a][b] * kDegToRad)};
   const int variant = variant_index(moments_, shear_failure_, softening_ && any_chi,
-                                    shear_failure_ && any_phi, false);
+                                    shear_failure_ && any_phi, rotation_ == 1);
   kernel_ = select_kernel(variant);
   static constexpr std::array<CloseBonded, kVariants> close =
       close_table(std::make_integer_sequence<int, kVariants>());

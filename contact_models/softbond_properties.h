@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "atom.h"
 #include "error.h"
@@ -108,6 +109,44 @@ class UnknownKeywordGuard : public ::Setting {
   std::string style_;
   const std::map<std::string, ::Setting *> *all_;
 };
+
+// A keyword with named choices, stored as the index of the choice; an unknown choice names
+// the style, the keyword, the value and the accepted choices.
+class ChoiceSetting : public ::Setting {
+ public:
+  ChoiceSetting(std::string style, std::string name, std::vector<std::string> choices,
+                int &target)
+      : ::Setting(name, 1), style_(style), choices_(choices), target_(&target) {}
+  int parseArguments(char **args) override {
+    if (name != args[0]) return 0;
+    for (size_t c = 0; c < choices_.size(); ++c)
+      if (choices_[c] == args[1]) {
+        *target_ = static_cast<int>(c);
+        return 2;
+      }
+    std::ostringstream s;
+    s << style_ << ": " << name << " = '" << args[1] << "' is not accepted; accepted:";
+    for (const auto &c : choices_) s << " " << c;
+    error_message = s.str();
+    return -1;
+  }
+  void print_value(FILE *out) override { fprintf(out, "%s", choices_[*target_].c_str()); }
+
+ private:
+  std::string style_;
+  std::vector<std::string> choices_;
+  int *target_;
+};
+
+// Registers a ChoiceSetting; target is set to default_index until the keyword is given.
+inline void register_choice(::Settings &settings, const std::string &style,
+                            const std::string &name, std::vector<std::string> choices,
+                            int &target, int default_index) {
+  auto &map = access::settings_map(settings);
+  target = default_index;
+  if (map.count(name)) delete map[name];
+  map[name] = new ChoiceSetting(style, name, choices, target);
+}
 
 // The last model to register names the style in the message.
 inline void register_unknown_keyword_guard(::Settings &settings, const std::string &style) {

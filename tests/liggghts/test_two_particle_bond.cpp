@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "scene_runner.h"
 
@@ -254,4 +255,81 @@ TEST(TwoParticleBond, PullAndShearBreaksAreRecordedAsTensileAndShearCracks) {
   // dissipated + released; the break step overshoots delta_c by < 1e-9 m.
   const double w = a.rows[0][a.col("dissipated_J")] + a.rows[0][a.col("released_J")];
   EXPECT_NEAR(w, 0.5 * Fmax * deltac, 1e-6 * 0.5 * Fmax * deltac);
+}
+
+namespace {
+
+// Largest angle [rad] between the force on particle 2 and the first row's force turned rigidly
+// with the pair (Rodrigues about the unit axis by rate dt per step), over a full turn.
+double loaded_turn_direction_error(const std::string &rotation, const double axis[3],
+                                   double increment_rad) {
+  const double rate = increment_rad / dt;
+  const int steps = static_cast<int>(std::lround(2 * kPi / increment_rad));
+  const SceneRun run = two_particle({{"motion", "load_rotate"},
+                                     {"rate", std::to_string(rate)},
+                                     {"ax", std::to_string(axis[0])},
+                                     {"ay", std::to_string(axis[1])},
+                                     {"az", std::to_string(axis[2])},
+                                     {"steps", std::to_string(steps)},
+                                     {"every", "1"},
+                                     {"extra", "rotation " + rotation}});
+  const auto rows = read_table(run.file("motion.txt"));
+  EXPECT_EQ(rows.size(), static_cast<size_t>(steps));
+  if (rows.empty()) return HUGE_VAL;
+  const double f0[3] = {rows[0][kFx], rows[0][kFy], rows[0][kFz]};
+  // The shear phase left |F| = ks A u = 7.85 N on the bond (u = 1e-6 m).
+  EXPECT_NEAR(std::hypot(f0[0], f0[1], f0[2]), kl / kappab * 1e-6, 1e-3 * kl / kappab * 1e-6);
+  double worst = 0.0;
+  for (const auto &r : rows) {
+    const double th = (r[kStep] - rows[0][kStep]) * increment_rad;
+    const double c = std::cos(th), s = std::sin(th);
+    const double ad = axis[0] * f0[0] + axis[1] * f0[1] + axis[2] * f0[2];
+    const double axf[3] = {axis[1] * f0[2] - axis[2] * f0[1], axis[2] * f0[0] - axis[0] * f0[2],
+                           axis[0] * f0[1] - axis[1] * f0[0]};
+    double e[3], f[3] = {r[kFx], r[kFy], r[kFz]};
+    for (int a = 0; a < 3; ++a) e[a] = f0[a] * c + axf[a] * s + axis[a] * ad * (1 - c);
+    const double cx = f[1] * e[2] - f[2] * e[1], cy = f[2] * e[0] - f[0] * e[2],
+                 cz = f[0] * e[1] - f[1] * e[0];
+    worst = std::max(worst, std::atan2(std::hypot(cx, cy, cz), f[0] * e[0] + f[1] * e[1] + f[2] * e[2]));
+  }
+  std::printf("loaded turn: rotation %s, axis (%g, %g, %g), %g rad per step: %.3g rad\n",
+              rotation.c_str(), axis[0], axis[1], axis[2], increment_rad, worst);
+  return worst;
+}
+
+const double kAxisZ[3] = {0.0, 0.0, 1.0};  // normal to the bond: tilt only
+const double kAxisXZ[3] = {0.70710678118654752, 0.0, 0.70710678118654752};  // tilt and spin
+
+}  // namespace
+
+TEST(TwoParticleBond, ProjectRotationTurnsALoadedBondWithinOneAndAHalfIncrementsPerTurn) {
+  // Rigid turn of a sheared bond at 1 and 10 degrees per step. The unit test of the update
+  // (test_frame_projection.cpp) measured at most 1.51 increments of direction error per turn.
+  for (const double *axis : {kAxisZ, kAxisXZ}) {
+    for (double deg : {1.0, 10.0}) {
+      const double inc = deg * kPi / 180;
+      const double err = loaded_turn_direction_error("project", axis, inc);
+      EXPECT_LT(err, 1.6 * inc) << deg << " deg per step";
+      // An O(inc) error shows the approximate update is the one in effect.
+      EXPECT_GT(err, 0.1 * inc) << deg << " deg per step";
+    }
+  }
+}
+
+TEST(TwoParticleBond, ExactRotationTurnsALoadedBondWithTheSpinAsOnlyError) {
+  // 1 degree per step. About z the shear phase has tilted the bond 8e-4 rad out of the plane
+  // of rotation, so the spin (w . n) dt is not zero and the quaternion update's spin-after-tilt
+  // differs from the rigid turn at second order: measured 6.4e-8 rad, bounded by 2e-7. About
+  // the oblique axis the spin leaves 5.6e-5 rad (unit test of the same turn), bounded by 1e-4.
+  EXPECT_LT(loaded_turn_direction_error("exact", kAxisZ, kPi / 180), 2e-7);
+  EXPECT_LT(loaded_turn_direction_error("exact", kAxisXZ, kPi / 180), 1e-4);
+}
+
+TEST(TwoParticleBond, UnknownRotationChoiceStopsWithTheAcceptedChoices) {
+  const SceneRun run = run_scene("two_particle.in", {{"extra", "rotation quaternion"}}, 1);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.screen.find("cohesion softbond: rotation = 'quaternion' is not accepted; "
+                            "accepted: exact project"),
+            std::string::npos)
+      << run.screen;
 }

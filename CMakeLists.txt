@@ -85,7 +85,8 @@ target_compile_definitions(liggghts-softbond PRIVATE ${SOFTBOND_LIGGGHTS_DEFINIT
 set_target_properties(liggghts-softbond PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_options(liggghts-softbond PRIVATE -Wall -Wno-unused-variable
+# -fno-math-errno: sqrt inline without the errno branch (no code here reads errno).
+target_compile_options(liggghts-softbond PRIVATE -fno-math-errno -Wall -Wno-unused-variable
                        -Wno-unused-but-set-variable -Wno-sign-compare -Wno-reorder)
 target_link_libraries(liggghts-softbond PRIVATE ${LIGGGHTS_LIBRARY} MPI::MPI_CXX ${VTK_LIBRARIES})
 

@@ -152,12 +152,13 @@ class BondGlue {
   // Fast path of the specialised pair loop (softbond_pair_style.h).
   bool close_path_ready() const;
   int history_offset() const { return history_offset_; }
+  int variant() const { return variant_; }
+  // contact() for a bonded pair that does not touch, kernel variant Index (see variant_index).
+  template <int Index>
   void close_bonded(int i, int j, const double delta[3], double rsq, double *contact_history,
                     int *contact_flags, double *force_i, double *torque_i, double *force_j,
-                    double *torque_j) {
-    (this->*close_)(i, j, delta, rsq, contact_history, contact_flags, force_i, torque_i, force_j,
-                    torque_j);
-  }
+                    double *torque_j);
+
 
  private:
   void connect_properties(PropertyRegistry &registry);
@@ -174,19 +175,6 @@ class BondGlue {
                                       const BondHistory &h) const;
   [[gnu::noinline]] void collect_bond(const PairFrame &f, const BondHistory &h) const;
 
-  // close_bonded of one kernel variant, with frame, law and force application inlined.
-  using CloseBonded = void (BondGlue::*)(int, int, const double *, double, double *, int *,
-                                         double *, double *, double *, double *);
-  template <int Index>
-  [[gnu::flatten]] void close_bonded_variant(int i, int j, const double delta[3], double rsq,
-                                             double *contact_history, int *contact_flags,
-                                             double *force_i, double *torque_i, double *force_j,
-                                             double *torque_j);
-  template <int... I>
-  static constexpr std::array<CloseBonded, kVariants> close_table(
-      std::integer_sequence<int, I...>) {
-    return {&BondGlue::close_bonded_variant<I>...};
-  }
   void add_point_energy(const LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point) const;
   bool owns_pair(int i, int j) const;
   bool owns_pair(const LIGGGHTS::ContactModels::SurfacesCloseData &d) const;
@@ -201,7 +189,7 @@ class BondGlue {
   int rotation_ = 0;  // 'rotation': 0 exact (quaternion), 1 project
   BondProperties p_;
   BondKernel kernel_ = nullptr;
-  CloseBonded close_ = nullptr;
+  int variant_ = 0;
   std::vector<PairParams> pair_params_;  // (ntypes+1)^2, row-major by type
   int ntypes1_ = 0;                      // ntypes + 1
   SoftbondRuntime *rt_ = &SoftbondRuntime::instance();

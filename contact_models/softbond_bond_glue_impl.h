@@ -149,9 +149,7 @@ inline void BondGlue::choose_kernel() {
   const int variant = variant_index(moments_, shear_failure_, softening_ && any_chi,
                                     shear_failure_ && any_phi, rotation_ == 1);
   kernel_ = select_kernel(variant);
-  static constexpr std::array<CloseBonded, kVariants> close =
-      close_table(std::make_integer_sequence<int, kVariants>());
-  close_ = close[variant];
+  variant_ = variant;
   rule_ = elastic_unloading_ ? Unloading::Elastic : Unloading::Secant;
 }
 
@@ -401,10 +399,9 @@ inline bool BondGlue::close_path_ready() const {
 // by the specialised pair loop (softbond_pair_style.h) with the forces and torques of i and j
 // to add to; only while close_path_ready().
 template <int Index>
-inline void BondGlue::close_bonded_variant(int i, int j, const double delta[3], double rsq,
-                                           double *contact_history, int *contact_flags,
-                                           double *force_i, double *torque_i, double *force_j,
-                                           double *torque_j) {
+inline void BondGlue::close_bonded(int i, int j, const double delta[3], double rsq,
+                                   double *contact_history, int *contact_flags, double *force_i,
+                                   double *torque_i, double *force_j, double *torque_j) {
   double *slot = contact_history + history_offset_;
   const PairFrame f = pair_frame(i, j, delta, rsq, true);
   BondHistory h;

@@ -12,7 +12,9 @@
 #ifndef SOFTBOND_PAIR_STYLE_H
 #define SOFTBOND_PAIR_STYLE_H
 
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "contact_models.h"
 #include "fix_insert_stream.h"  // must precede pair_gran_base.h
@@ -70,7 +72,9 @@ class SoftbondGranular
     }
     pg->evflag = pg->vflag_fdotr = 0;
     model().beginPass(sidata_, i_forces_, j_forces_);
-    loop(pg);
+    static constexpr std::array<Loop, kVariants> loops =
+        loop_table(std::make_integer_sequence<int, kVariants>());
+    (this->*loops[glue().variant()])(pg);
     model().endPass(sidata_, i_forces_, j_forces_);
   }
 
@@ -89,7 +93,7 @@ class SoftbondGranular
   }
 
   // The generic loop's treatment of a touching pair (pair_gran_base.h), with relax = 1.
-  void touching(LAMMPS_NS::PairGran *pg, int i, int j, double rsq, double *force_i,
+  [[gnu::noinline]] void touching(LAMMPS_NS::PairGran *pg, int i, int j, double rsq, double *force_i,
                 double *torque_i, double *force_j, double *torque_j) {
     LAMMPS_NS::Atom *atom = lmp_->atom;
     LIGGGHTS::ContactModels::SurfacesIntersectData &d = sidata_;
@@ -121,11 +125,12 @@ class SoftbondGranular
 
   // A pair within the contact distance that does not touch: the bond if bonded; the flag of
   // a broken bond (its record is kept); the tangential history model's surfacesClose.
+  template <int Index>
   void close(int i, int j, double rsq, double *hist, int *flags, double *force_i,
              double *torque_i, double *force_j, double *torque_j) {
     const double state = hist[glue().history_offset()];
     if (state == kStateBonded)
-      glue().close_bonded(i, j, sidata_.delta, rsq, hist, flags, force_i, torque_i, force_j,
+      glue().template close_bonded<Index>(i, j, sidata_.delta, rsq, hist, flags, force_i, torque_i, force_j,
                           torque_j);
     else if (state != kStateNone)
       *flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
@@ -136,7 +141,15 @@ class SoftbondGranular
     }
   }
 
-  void loop(LAMMPS_NS::PairGran *pg) {
+  // The pass for kernel variant Index, the bond step inlined.
+  using Loop = void (SoftbondGranular::*)(LAMMPS_NS::PairGran *);
+  template <int... I>
+  static constexpr std::array<Loop, kVariants> loop_table(std::integer_sequence<int, I...>) {
+    return {&SoftbondGranular::loop<I>...};
+  }
+
+  template <int Index>
+  [[gnu::flatten]] void loop(LAMMPS_NS::PairGran *pg) {
     LAMMPS_NS::Atom *atom = lmp_->atom;
     double **x = atom->x, **f = atom->f, **torque = atom->torque, **v = atom->v;
     const double *radius = atom->radius;
@@ -186,7 +199,7 @@ class SoftbondGranular
           d.jtype = type[j];
           touching(pg, i, j, rsq, f[i], torque[i], fj, tj);
         } else {
-          close(i, j, rsq, &hist[dnum * jj], &flags[jj], f[i], torque[i], fj, tj);
+          close<Index>(i, j, rsq, &hist[dnum * jj], &flags[jj], f[i], torque[i], fj, tj);
         }
       }
     }

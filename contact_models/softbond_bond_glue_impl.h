@@ -3,6 +3,7 @@
 #define SOFTBOND_BOND_GLUE_IMPL_H
 
 #include <cstddef>
+#include <type_traits>
 
 #include "domain.h"
 
@@ -402,14 +403,14 @@ template <int Index>
 inline void BondGlue::close_bonded(int i, int j, const double delta[3], double rsq,
                                    double *contact_history, int *contact_flags, double *force_i,
                                    double *torque_i, double *force_j, double *torque_j) {
-  double *slot = contact_history + history_offset_;
+  // The 18 history doubles updated in place, no copy: BondHistory is 18 doubles without
+  // padding (static_assert in bond_history.h), and every access to it is a double access.
+  static_assert(std::is_standard_layout<BondHistory>::value, "BondHistory: plain doubles");
+  BondHistory &h = *reinterpret_cast<BondHistory *>(contact_history + history_offset_);
   const PairFrame f = pair_frame(i, j, delta, rsq, true);
-  BondHistory h;
-  std::memcpy(&h, slot, sizeof(BondHistory));
   *contact_flags |= CONTACT_COHESION_MODEL;
   const BondConstants c = constants(f);
   const BondForces b = kernel_instance<Index>(c, h, f.k, rule_);
-  std::memcpy(slot, &h, sizeof(BondHistory));
   apply(f, b, force_i, torque_i, force_j, torque_j);
   after_step(f, b, h);
 }

@@ -159,7 +159,6 @@ class BondGlue {
                     int *contact_flags, double *force_i, double *torque_i, double *force_j,
                     double *torque_j);
 
-
  private:
   void connect_properties(PropertyRegistry &registry);
   void choose_kernel();

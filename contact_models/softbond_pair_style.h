@@ -93,8 +93,9 @@ class SoftbondGranular
   }
 
   // The generic loop's treatment of a touching pair (pair_gran_base.h), with relax = 1.
-  [[gnu::noinline]] void touching(LAMMPS_NS::PairGran *pg, int i, int j, double rsq, double *force_i,
-                double *torque_i, double *force_j, double *torque_j) {
+  [[gnu::noinline]] void touching(LAMMPS_NS::PairGran *pg, int i, int j, double rsq,
+                                  double *force_i, double *torque_i, double *force_j,
+                                  double *torque_j) {
     LAMMPS_NS::Atom *atom = lmp_->atom;
     LIGGGHTS::ContactModels::SurfacesIntersectData &d = sidata_;
     i_forces_.reset();
@@ -126,12 +127,12 @@ class SoftbondGranular
   // A pair within the contact distance that does not touch: the bond if bonded; the flag of
   // a broken bond (its record is kept); the tangential history model's surfacesClose.
   template <int Index>
-  void close(int i, int j, double rsq, double *hist, int *flags, double *force_i,
-             double *torque_i, double *force_j, double *torque_j) {
+  void close(int i, int j, double rsq, double *hist, int *flags, double *force_i, double *torque_i,
+             double *force_j, double *torque_j) {
     const double state = hist[glue().history_offset()];
     if (state == kStateBonded)
-      glue().template close_bonded<Index>(i, j, sidata_.delta, rsq, hist, flags, force_i, torque_i, force_j,
-                          torque_j);
+      glue().template close_bonded<Index>(i, j, sidata_.delta, rsq, hist, flags, force_i, torque_i,
+                                          force_j, torque_j);
     else if (state != kStateNone)
       *flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
     if (kTangentialHistory) {

@@ -114,8 +114,7 @@ class UnknownKeywordGuard : public ::Setting {
 // the style, the keyword, the value and the accepted choices.
 class ChoiceSetting : public ::Setting {
  public:
-  ChoiceSetting(std::string style, std::string name, std::vector<std::string> choices,
-                int &target)
+  ChoiceSetting(std::string style, std::string name, std::vector<std::string> choices, int &target)
       : ::Setting(name, 1), style_(style), choices_(choices), target_(&target) {}
   int parseArguments(char **args) override {
     if (name != args[0]) return 0;
@@ -139,9 +138,8 @@ class ChoiceSetting : public ::Setting {
 };
 
 // Registers a ChoiceSetting; target is set to default_index until the keyword is given.
-inline void register_choice(::Settings &settings, const std::string &style,
-                            const std::string &name, std::vector<std::string> choices,
-                            int &target, int default_index) {
+inline void register_choice(::Settings &settings, const std::string &style, const std::string &name,
+                            std::vector<std::string> choices, int &target, int default_index) {
   auto &map = access::settings_map(settings);
   target = default_index;
   if (map.count(name)) delete map[name];

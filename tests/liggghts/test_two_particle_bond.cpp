@@ -290,7 +290,8 @@ double loaded_turn_direction_error(const std::string &rotation, const double axi
     for (int a = 0; a < 3; ++a) e[a] = f0[a] * c + axf[a] * s + axis[a] * ad * (1 - c);
     const double cx = f[1] * e[2] - f[2] * e[1], cy = f[2] * e[0] - f[0] * e[2],
                  cz = f[0] * e[1] - f[1] * e[0];
-    worst = std::max(worst, std::atan2(std::hypot(cx, cy, cz), f[0] * e[0] + f[1] * e[1] + f[2] * e[2]));
+    worst = std::max(worst,
+                     std::atan2(std::hypot(cx, cy, cz), f[0] * e[0] + f[1] * e[1] + f[2] * e[2]));
   }
   std::printf("loaded turn: rotation %s, axis (%g, %g, %g), %g rad per step: %.3g rad\n",
               rotation.c_str(), axis[0], axis[1], axis[2], increment_rad, worst);

@@ -87,7 +87,8 @@ TurnError full_turn_error(const double axis[3], double inc_rad, Update update) {
     rotate_exact(axis, d * i, v0, v_exact);
     softbond::cross3(v, v_exact, c);
     e.magnitude = std::fmax(e.magnitude, std::fabs(softbond::norm3(v) - 2.5) / 2.5);
-    e.direction = std::fmax(e.direction, std::atan2(softbond::norm3(c), softbond::dot3(v, v_exact)));
+    e.direction =
+        std::fmax(e.direction, std::atan2(softbond::norm3(c), softbond::dot3(v, v_exact)));
   }
   return e;
 }

@@ -4,7 +4,7 @@
 //
 //   pair_style gran model pfc/linear tangential history cohesion softbond
 //       [moments on|off] [shearFailure on|off] [softening on|off]
-//       [elasticUnloading on|off] [dtSafety f]
+//       [elasticUnloading on|off] [dtSafety f] [rotation exact|project]
 //
 // Documentation: doc/cohesion_softbond.md (properties, history, outputs).
 #ifdef COHESION_MODEL
@@ -41,6 +41,8 @@ class CohesionModel<COHESION_SOFTBOND> : public CohesionModelBase {
   void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) { glue_.begin_pass(); }
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) { glue_.end_pass(); }
+
+  softbond::glue::BondGlue &glue() { return glue_; }
 
  private:
   softbond::glue::BondGlue glue_;

@@ -435,7 +435,7 @@ inline void BondGlue::after_step(const PairFrame &f, const BondForces &b, const 
 
 inline bool BondGlue::close_path_ready() const {
   const SoftbondRuntime &rt = *rt_;
-  return !is_wall_ && kernel_ && !estimate_dt_ && !rt.install.pending && !rt.sum_energy;
+  return !is_wall_ && kernel_ && !dt_estimator_.busy() && !rt.install.pending && !rt.sum_energy;
 }
 
 // contact() for a bonded pair that does not touch (kn = ks = 0, kinematics updated), called

@@ -52,6 +52,8 @@ class TimestepEstimator {
     kr_.assign(nmax, 0.0);
   }
   bool active() const { return active_; }
+  // Armed or summing: the pair pass must go through the generic contact path.
+  bool busy() const { return armed_ || active_; }
   void add(int i, double kt_N_per_m, double kr_Nm_per_rad) {
     kt_[i] += kt_N_per_m;
     kr_[i] += kr_Nm_per_rad;

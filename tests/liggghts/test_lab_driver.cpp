@@ -148,7 +148,7 @@ TEST(LabDriver, StepBudgetStopReportsNoStrengthAndProgressReachesStderr) {
     EXPECT_TRUE(fs::exists(r.dir + "/out/frames/" + f)) << f;
 }
 
-// Preset fast: rate 8, dtfac 0.9; the material snippet sets sigma and chi;
+// Preset fast (examples/lab/presets.in): rate 4, dtfac 0.99; the material snippet sets sigma and chi;
 // -var chi wins over the snippet and -var rate over the preset.
 TEST(LabDriver, PresetAndMaterialSnippetSetParametersAndVarWins) {
   const std::string dir = fresh_dir("snippet-file");
@@ -161,8 +161,8 @@ TEST(LabDriver, PresetAndMaterialSnippetSetParametersAndVarWins) {
                              dir + "/mat.in -var chi 12");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   const std::string tj = read_text(a.dir + "/out/test.json");
-  EXPECT_EQ(json_number(tj, "strain_rate_per_s"), 8.0) << tj;
-  EXPECT_EQ(json_number(tj, "dtfac"), 0.9) << tj;
+  EXPECT_EQ(json_number(tj, "strain_rate_per_s"), 4.0) << tj;
+  EXPECT_EQ(json_number(tj, "dtfac"), 0.99) << tj;
   EXPECT_EQ(json_number(tj, "sigma_pa"), 21e6) << tj;
   EXPECT_EQ(json_number(tj, "chi"), 12.0) << tj;
   // max strain from the material: 3 sigma (1 + chi) / Eb = 3 * 21e6 * 13 / 20e9

@@ -130,4 +130,13 @@ std::vector<std::string> thermo_lines(const std::string &log_text) {
   return lines;
 }
 
+int count_lines_starting_with(const std::string &text, const std::string &prefix) {
+  std::istringstream s(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(s, line))
+    if (line.rfind(prefix, 0) == 0) ++n;
+  return n;
+}
+
 }  // namespace softbond_test

@@ -48,6 +48,9 @@ std::string softbond_executable();
 // A number as a -var value with all 17 significant digits.
 std::string num(double v);
 
+// Number of lines of text that start with prefix (e.g. "Loop time" of a log).
+int count_lines_starting_with(const std::string &text, const std::string &prefix);
+
 }  // namespace softbond_test
 
 #endif

@@ -25,21 +25,13 @@
 
 #include "scene_runner.h"
 
+using softbond_test::count_lines_starting_with;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
 using softbond_test::thermo_lines;
 using softbond_test::Vars;
 
 namespace {
-
-int count_lines_starting_with(const std::string &text, const std::string &prefix) {
-  std::istringstream s(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(s, line))
-    if (line.rfind(prefix, 0) == 0) ++n;
-  return n;
-}
 
 // The first "ERROR" line.  libliggghts sometimes appends a "Tip of the day"
 // line of garbage after it (a freed string, Error::all), so only this line

@@ -16,6 +16,7 @@
 #include "scene_runner.h"
 
 using softbond_test::num;
+using softbond_test::count_lines_starting_with;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
 using softbond_test::Vars;
@@ -32,14 +33,6 @@ std::string error_line(const std::string &screen) {
   return "";
 }
 
-int count_lines_starting_with(const std::string &text, const std::string &prefix) {
-  std::istringstream s(text);
-  std::string line;
-  int n = 0;
-  while (std::getline(s, line))
-    if (line.rfind(prefix, 0) == 0) ++n;
-  return n;
-}
 
 double printed_critical_step(const std::string &screen) {
   std::smatch m;

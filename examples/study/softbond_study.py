@@ -268,7 +268,7 @@ def read_json(path, default=None):
 
 def tail(path, n=800):
     try:
-        with open(path) as f:
+        with open(path, errors="replace") as f:
             return f.read()[-n:]
     except OSError:
         return ""
@@ -376,7 +376,7 @@ class Study:
         def work(job):
             try:
                 res = execute(job, self.exe, self.cache, self.dir, self.log, self.lab)
-            except StudyError as e:
+            except (StudyError, OSError, ValueError) as e:
                 res = {"key": job.key, "test": job.test, "point": job.point,
                        "label": job.label, "error": str(e)}
             self.finish(job, res, todo, state, describe)

@@ -347,7 +347,7 @@ class Study:
         self.stream = stream
         self.lock = threading.Lock()
         os.makedirs(os.path.join(self.dir, "runs"), exist_ok=True)
-        self.lab = lab_snapshot(self.dir)
+        self.lab = os.environ.get("SOFTBOND_LAB_DIR") or lab_snapshot(self.dir)
 
     def log(self, msg):
         with self.lock:

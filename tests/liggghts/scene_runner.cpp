@@ -139,4 +139,12 @@ int count_lines_starting_with(const std::string &text, const std::string &prefix
   return n;
 }
 
+std::string error_line(const std::string &screen) {
+  std::istringstream s(screen);
+  std::string line;
+  while (std::getline(s, line))
+    if (line.rfind("ERROR", 0) == 0) return line;
+  return "";
+}
+
 }  // namespace softbond_test

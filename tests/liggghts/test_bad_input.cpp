@@ -26,6 +26,7 @@
 #include "scene_runner.h"
 
 using softbond_test::count_lines_starting_with;
+using softbond_test::error_line;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
 using softbond_test::thermo_lines;
@@ -33,16 +34,6 @@ using softbond_test::Vars;
 
 namespace {
 
-// The first "ERROR" line.  libliggghts sometimes appends a "Tip of the day"
-// line of garbage after it (a freed string, Error::all), so only this line
-// is inspected.
-std::string error_line(const std::string &screen) {
-  std::istringstream s(screen);
-  std::string line;
-  while (std::getline(s, line))
-    if (line.rfind("ERROR", 0) == 0) return line;
-  return "";
-}
 
 // A two_particle.in run holding the pair still for 10 steps, plus overrides.
 SceneRun two_particle(Vars vars) {

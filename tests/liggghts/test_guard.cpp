@@ -17,6 +17,7 @@
 
 using softbond_test::num;
 using softbond_test::count_lines_starting_with;
+using softbond_test::error_line;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
 using softbond_test::Vars;
@@ -24,14 +25,6 @@ using softbond_test::Vars;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string error_line(const std::string &screen) {
-  std::istringstream s(screen);
-  std::string line;
-  while (std::getline(s, line))
-    if (line.rfind("ERROR", 0) == 0) return line;
-  return "";
-}
 
 
 double printed_critical_step(const std::string &screen) {

@@ -165,6 +165,34 @@ def knob_table(rows, knob, values, refv, tests):
     return lines
 
 
+def convergence_table(rows, values, refv, tests):
+    """The rate knob against its slowest rate: how far each rate is from the
+    converged (quasi-static) answer, besides its error against the reference."""
+    slow = min(values)
+    lines = ["Against the slowest rate (%g /s), the closest to quasi-static loading:" % slow,
+             "", "| rate [1/s] | test | strength (%%) | E (%%) | peak strain (%%) | "
+             "CPU s | speed-up against %g /s |" % slow, "|---|---|---|---|---|---|---|"]
+    for test in tests:
+        get = {v: reference(rows, test) if v == refv else find(rows, "rate", v, test)
+               for v in values}
+        base = get[slow]
+        if base is None or not base["done"]:
+            continue
+        sc = {q: scatter(rows, test, q, "%")[0] for q in ("strength_mpa", "young_gpa",
+                                                           "peak_strain")}
+        for v in values:
+            r = get[v]
+            if r is None or not r["done"]:
+                continue
+            errs = [fmt_err(error(r[q], base[q], "%"), sc[q]) if (q != "young_gpa" or
+                                                                 test == "ucs") else ""
+                    for q in ("strength_mpa", "young_gpa", "peak_strain")]
+            speed = base["cpu_s"] / r["cpu_s"] if r["cpu_s"] else None
+            lines.append("| " + " | ".join([str(v), test] + errs + [
+                fmt(r["cpu_s"], "%.0f"), fmt(speed, "%.2f")]) + " |")
+    return lines + [""]
+
+
 def pair_cost(rows, knob, value):
     c = find(rows, knob, value, "ucs"), find(rows, knob, value, "uts")
     if not all(r and r["done"] for r in c):
@@ -337,6 +365,8 @@ def write(a, jobs, results, out_dir, mod):
     for knob in knobs:
         values, refv = a.grid[knob]
         lines += knob_table(rows, knob, values, refv, ("ucs", "uts", "triaxial", "brazilian"))
+        if knob == "rate" and min(values) != refv:
+            lines += convergence_table(rows, values, refv, ("ucs", "uts"))
     if a.mode != "tiny":
         lines += preset_table(rows, mod)
     if pngs:

@@ -1,12 +1,12 @@
-// Specialised pair loop of 'pair_style gran model pfc/linear tangential history|off cohesion
-// softbond'. LIGGGHTS's generic PairStyles::Granular loop (pair_gran_base.h) fills a
-// SurfacesCloseData and two ForceData for every neighbour pair and dispatches through every
-// sub-model. For the pairs that do not touch, the only work of this model combination is the
-// bond of a bonded pair, and for the rest setting or clearing contact flags and zeroing the
-// tangential history: this loop does exactly that, adding bond forces straight to f and torque.
-// Touching pairs go through the contact models as in the generic loop. Whenever a pass needs a
-// feature the fast loop does not handle (energy/virial tally, compute pair/gran/local, contact
-// force storage, multicontact, predefined insertion, rigid bodies, bond installation, the
+// Specialised pair loop of 'pair_style gran model pfc/linear tangential
+// history|history/objective|off cohesion softbond'. LIGGGHTS's generic PairStyles::Granular loop
+// (pair_gran_base.h) fills a SurfacesCloseData and two ForceData for every neighbour pair and
+// dispatches through every sub-model. For the pairs that do not touch, the only work of this model
+// combination is the bond of a bonded pair, and for the rest setting or clearing contact flags and
+// zeroing the tangential history: this loop does exactly that, adding bond forces straight to f and
+// torque. Touching pairs go through the contact models as in the generic loop. Whenever a pass
+// needs a feature the fast loop does not handle (energy/virial tally, compute pair/gran/local,
+// contact force storage, multicontact, predefined insertion, rigid bodies, bond installation, the
 // critical-time-step estimate, fix softbond/energy, a computeflag or shearupdate pass off), the
 // whole pass runs the generic loop.
 #ifndef SOFTBOND_PAIR_STYLE_H
@@ -51,8 +51,10 @@ class SoftbondGranular
     : public LIGGGHTS::PairStyles::Granular<LIGGGHTS::ContactModels::ContactModel<Style>> {
   using Model = LIGGGHTS::ContactModels::ContactModel<Style>;
   using Base = LIGGGHTS::PairStyles::Granular<Model>;
+  // Both spring models keep 3 history slots that a non-touching pair zeroes.
   static constexpr bool kTangentialHistory =
-      Style::TANGENTIAL == LIGGGHTS::ContactModels::TANGENTIAL_HISTORY;
+      Style::TANGENTIAL == LIGGGHTS::ContactModels::TANGENTIAL_HISTORY ||
+      Style::TANGENTIAL == LIGGGHTS::ContactModels::TANGENTIAL_HISTORY_OBJECTIVE;
 
  public:
   SoftbondGranular(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::PairGran *parent, int64_t hash)

@@ -4,6 +4,7 @@
 // clear of the packaged ones (normal 0-4, 8, 9 = off, 10-12; cohesion 0-2, 7, 8):
 //   normal   pfc/linear   40
 //   cohesion softbond     40
+//   tangential history/objective 40
 // Every model combination a script may use is instantiated here for both
 // pair gran and fix wall/gran; other combinations fall back to LIGGGHTS's
 // generic style, which does not know our models and stops with
@@ -74,9 +75,12 @@ void register_contact_models() {
   models.addNormalModel("pfc/linear", NORMAL_PFC_LINEAR);
   register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_OFF, COHESION_OFF>();
   register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_HISTORY, COHESION_OFF>();
+  models.addTangentialModel("history/objective", TANGENTIAL_HISTORY_OBJECTIVE);
+  register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_HISTORY_OBJECTIVE, COHESION_OFF>();
   models.addCohesionModel("softbond", COHESION_SOFTBOND);
   register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_OFF, COHESION_SOFTBOND>();
   register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_HISTORY, COHESION_SOFTBOND>();
+  register_combination<NORMAL_PFC_LINEAR, TANGENTIAL_HISTORY_OBJECTIVE, COHESION_SOFTBOND>();
 }
 
 }  // namespace
@@ -93,6 +97,11 @@ template struct Grant<CohesionMember<SoftbondStyle<TANGENTIAL_OFF>>,
                       &SoftbondModel<TANGENTIAL_OFF>::cohesionModel>;
 template struct Grant<CohesionMember<SoftbondStyle<TANGENTIAL_HISTORY>>,
                       &SoftbondModel<TANGENTIAL_HISTORY>::cohesionModel>;
+template struct Grant<
+    GranularModelMember<SoftbondModel<TANGENTIAL_HISTORY_OBJECTIVE>>,
+    &LIGGGHTS::PairStyles::Granular<SoftbondModel<TANGENTIAL_HISTORY_OBJECTIVE>>::cmodel>;
+template struct Grant<CohesionMember<SoftbondStyle<TANGENTIAL_HISTORY_OBJECTIVE>>,
+                      &SoftbondModel<TANGENTIAL_HISTORY_OBJECTIVE>::cohesionModel>;
 }  // namespace access
 
 void register_styles(LAMMPS_NS::LAMMPS *lmp) {

@@ -37,6 +37,7 @@ KNOB_TITLES = {
     "alpha": "Local damping alpha [-]",
     "resolution": "Resolution: specimen diameter / mean particle diameter [-]",
     "rotation": "Frame rotation",
+    "friction": "Point-contact friction spring (history: LIGGGHTS's, not spin-objective)",
     "effects": "Effects switched off",
     "np": "MPI ranks (cost only; strengths must agree within the scatter)",
 }

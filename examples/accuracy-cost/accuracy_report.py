@@ -236,6 +236,29 @@ def preset_table(rows, mod):
     return lines
 
 
+def berea_option_table(rows, mod):
+    """Model options on the quick Berea pair against the same pair with the defaults
+    (the `standard` preset's point: exact rotation, LIGGGHTS's friction spring)."""
+    lines = ["## Model options on the quick Berea pair (D = 24 mm, standard preset)", "",
+             "Errors against the same pair with the defaults (`standard`); the scatter is "
+             "the noise floor's (D/d = 8 specimen).", "",
+             "| option | UCS MPa | UTS MPa | UCS err % | UTS err % | CPU s (pair) | "
+             "speed-up (CPU) |", "|---|---|---|---|---|---|---|"]
+    base = pair_cost(rows, "preset", "standard")
+    sc_c = scatter(rows, "ucs", "strength_mpa", "%")[0]
+    sc_t = scatter(rows, "uts", "strength_mpa", "%")[0]
+    for name in mod.BEREA_OPTIONS:
+        c, t, cpu, _ = pair_cost(rows, "berea option", name)
+        if c is None or base[0] is None:
+            lines.append("| %s | not run yet |" % name)
+            continue
+        lines.append("| " + " | ".join([
+            name, fmt(c, "%.2f"), fmt(t, "%.3f"), fmt_err(error(c, base[0], "%"), sc_c),
+            fmt_err(error(t, base[1], "%"), sc_t), fmt(cpu, "%.0f"),
+            fmt(base[2] / cpu if cpu else None, "%.2f")]) + " |")
+    return lines + [""]
+
+
 def machine_lines(rows):
     loads = [r[k] for r in rows for k in ("load_start", "load_end") if r.get(k) is not None]
     cpu = "unknown CPU"
@@ -370,6 +393,7 @@ def write(a, jobs, results, out_dir, mod):
             lines += convergence_table(rows, values, refv, ("ucs", "uts"))
     if a.mode != "tiny":
         lines += preset_table(rows, mod)
+        lines += berea_option_table(rows, mod)
     if pngs:
         lines += ["## Error against cost", ""]
         lines += ["![%s](%s)" % (label, name) for label, name in pngs] + [""]

@@ -117,6 +117,7 @@ class LabTest : public ::testing::Test {
   void expect_stopped_at_80_percent(const SceneRun &run, const std::string &test) {
     const std::string stop = read_text(run.file("out/stop.json"));
     EXPECT_EQ(json_string(stop, "stop_reason"), "post_peak") << stop;
+    EXPECT_EQ(json_number(stop, "n_lost"), 0.0) << "no particle left the box";
     const Curve c = read_curve(run.file("out/stress_strain.csv"));
     ASSERT_GE(c.stress.size(), 5u);
     size_t ipk = 0;

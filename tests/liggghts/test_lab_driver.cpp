@@ -108,6 +108,26 @@ TEST(LabDriver, UnknownPresetStopsWithTheAcceptedOnes) {
       << r.err;
 }
 
+TEST(LabDriver, NonNumericMaterialValueStopsNamingTheValues) {
+  const LabRun r = scene("nanchi", "ucs", base_args("out") + " -var chi nan");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err, "Expected floating point parameter")) << r.err;
+  EXPECT_TRUE(has(r.err, "lab-check: material values (finite numbers):")) << r.err;
+  EXPECT_TRUE(has(r.err, " chi nan ")) << r.err;
+}
+
+TEST(LabDriver, LostFractionOutsideItsRangeStopsNamingIt) {
+  const LabRun r = scene("badlost", "ucs", base_args("out") + " -var lostfrac 1.5");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err, "-var lostfrac 1.5: accepted 0 <= lostfrac < 1")) << r.err;
+}
+
+TEST(LabDriver, UnknownFrictionSpringStopsWithTheAcceptedOnes) {
+  const LabRun r = scene("badfriction", "ucs", base_args("out") + " -var friction histry");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err, "-var friction histry: accepted history, history/objective")) << r.err;
+}
+
 TEST(LabDriver, MissingMaterialFileStopsNamingIt) {
   const LabRun r = scene("nomaterial", "ucs", base_args("out") + " -var material no-such-file.in");
   EXPECT_NE(r.exit_code, 0);

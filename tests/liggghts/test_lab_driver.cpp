@@ -168,8 +168,8 @@ TEST(LabDriver, StepBudgetStopReportsNoStrengthAndProgressReachesStderr) {
     EXPECT_TRUE(fs::exists(r.dir + "/out/frames/" + f)) << f;
 }
 
-// Preset fast (examples/lab/presets.in): rate 4, dtfac 0.99; the material snippet sets sigma and chi;
-// -var chi wins over the snippet and -var rate over the preset.
+// Preset fast (examples/lab/presets.in): rate 4, dtfac 0.99; the material snippet sets sigma and
+// chi; -var chi wins over the snippet and -var rate over the preset.
 TEST(LabDriver, PresetAndMaterialSnippetSetParametersAndVarWins) {
   const std::string dir = fresh_dir("snippet-file");
   {

@@ -179,15 +179,15 @@ def convergence_table(rows, values, refv, tests):
         base = get[slow]
         if base is None or not base["done"]:
             continue
-        sc = {q: scatter(rows, test, q, "%")[0] for q in ("strength_mpa", "young_gpa",
-                                                           "peak_strain")}
+        cols = ("strength_mpa", "young_gpa", "peak_strain")
+        reported = {q[0]: test in q[3] for q in QUANTITIES}
+        sc = {q: scatter(rows, test, q, "%")[0] for q in cols}
         for v in values:
             r = get[v]
             if r is None or not r["done"]:
                 continue
-            errs = [fmt_err(error(r[q], base[q], "%"), sc[q]) if (q != "young_gpa" or
-                                                                 test == "ucs") else ""
-                    for q in ("strength_mpa", "young_gpa", "peak_strain")]
+            errs = [fmt_err(error(r[q], base[q], "%"), sc[q]) if reported[q] else ""
+                    for q in cols]
             speed = base["cpu_s"] / r["cpu_s"] if r["cpu_s"] else None
             lines.append("| " + " | ".join([str(v), test] + errs + [
                 fmt(r["cpu_s"], "%.0f"), fmt(speed, "%.2f")]) + " |")

@@ -116,6 +116,15 @@ CsvTable read_csv(const std::string &path) {
   return t;
 }
 
+std::vector<Crack> read_cracks(const std::string &path) {
+  const CsvTable t = read_csv(path);
+  std::vector<Crack> out;
+  for (const auto &r : t.rows)
+    out.emplace_back(long(r[t.col("step")]), int(r[t.col("id1")]), int(r[t.col("id2")]),
+                     int(r[t.col("mode")]));
+  return out;
+}
+
 std::vector<std::string> thermo_lines(const std::string &log_text) {
   std::vector<std::string> lines;
   std::istringstream s(log_text);

@@ -4,6 +4,7 @@
 #define SOFTBOND_TESTS_SCENE_RUNNER_H
 
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -35,6 +36,10 @@ struct CsvTable {
   int col(const std::string &name) const;  // -1 if absent
 };
 CsvTable read_csv(const std::string &path);
+
+// The rows of a crack table (fix softbond/cracks cracks.csv): step, id1, id2, mode.
+using Crack = std::tuple<long, int, int, int>;
+std::vector<Crack> read_cracks(const std::string &path);
 
 // Runs a scene in an existing run directory (e.g. to continue from a restart).
 SceneRun run_scene_in(const std::string &dir, const std::string &scene, const Vars &vars,

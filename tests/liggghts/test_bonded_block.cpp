@@ -20,8 +20,10 @@
 
 #include "scene_runner.h"
 
+using softbond_test::Crack;
 using softbond_test::CsvTable;
 using softbond_test::num;
+using softbond_test::read_cracks;
 using softbond_test::read_csv;
 using softbond_test::read_table;
 using softbond_test::read_text;
@@ -32,16 +34,7 @@ using softbond_test::Vars;
 
 namespace {
 
-using Crack = std::tuple<long, int, int, int>;  // step, id1, id2, mode
-
-std::vector<Crack> cracks_of(const SceneRun &run) {
-  const CsvTable t = read_csv(run.file("cracks.csv"));
-  std::vector<Crack> out;
-  for (const auto &r : t.rows)
-    out.emplace_back(long(r[t.col("step")]), int(r[t.col("id1")]), int(r[t.col("id2")]),
-                     int(r[t.col("mode")]));
-  return out;
-}
+std::vector<Crack> cracks_of(const SceneRun &run) { return read_cracks(run.file("cracks.csv")); }
 
 std::set<std::tuple<int, int, int>> pairs_and_modes(const std::vector<Crack> &cracks) {
   std::set<std::tuple<int, int, int>> s;

@@ -18,7 +18,9 @@
 
 #include "scene_runner.h"
 
+using softbond_test::Crack;
 using softbond_test::CsvTable;
+using softbond_test::read_cracks;
 using softbond_test::read_csv;
 using softbond_test::read_table;
 using softbond_test::read_text;
@@ -28,17 +30,6 @@ using softbond_test::SceneRun;
 using softbond_test::Vars;
 
 namespace {
-
-using Crack = std::tuple<long, int, int, int>;  // step, id1, id2, mode
-
-std::vector<Crack> cracks(const std::string &csv) {
-  const CsvTable t = read_csv(csv);
-  std::vector<Crack> out;
-  for (const auto &r : t.rows)
-    out.emplace_back(long(r[t.col("step")]), int(r[t.col("id1")]), int(r[t.col("id2")]),
-                     int(r[t.col("mode")]));
-  return out;
-}
 
 // Copies the directory of a finished run (restart files, table) to a new one.
 std::string copy_of(const SceneRun &run, const std::string &suffix) {
@@ -72,7 +63,7 @@ long count_upto(const std::vector<Crack> &cracks, long step) {
 void expect_resumed_record_complete(int np) {
   const SceneRun whole = run_scene("block.in", kPull);
   ASSERT_EQ(whole.exit_code, 0) << whole.screen.substr(0, 4000);
-  const auto first = cracks(whole.file("cracks.csv"));
+  const auto first = read_cracks(whole.file("cracks.csv"));
   ASSERT_GT(first.size(), 100u) << "the block failed";
   const long before = count_upto(first, 7500);
   ASSERT_GT(before, 0) << "cracks before the restart step";
@@ -88,7 +79,7 @@ void expect_resumed_record_complete(int np) {
       dir, "block_continue.in",
       {{"restartfile", "block_7500.restart"}, {"steps", "2500"}, {"every", "2000"}}, np);
   ASSERT_EQ(rest.exit_code, 0) << rest.screen.substr(0, 4000);
-  const auto resumed = cracks(rest.file("cracks.csv"));
+  const auto resumed = read_cracks(rest.file("cracks.csv"));
   std::set<std::tuple<int, int>> pairs;
   for (const auto &c : resumed) pairs.emplace(std::get<1>(c), std::get<2>(c));
   EXPECT_EQ(pairs.size(), resumed.size()) << "no bond recorded twice";

@@ -83,6 +83,19 @@ struct PairFrame {
   BondKinematics k;
 };
 
+// What the specialised pair loop's bonded pairs read, fetched once per pass instead of once
+// per pair (close_pass()).
+struct ClosePass {
+  const int *tag;
+  const int *type;
+  const double *radius;
+  double **v;
+  double **omega;
+  int nlocal;
+  double dt_s;
+  bool census;  // count or collect intact bonds (SoftbondRuntime)
+};
+
 using BondKernel = BondForces (*)(const BondConstants &, BondHistory &, const BondKinematics &,
                                   Unloading);
 
@@ -135,11 +148,13 @@ class BondGlue {
   bool close_path_ready() const;
   int history_offset() const { return history_offset_; }
   int variant() const { return variant_; }
-  // contact() for a bonded pair that does not touch, kernel variant Index (see variant_index).
+  ClosePass close_pass() const;
+  // contact() for a bonded pair that does not touch, kernel variant Index (see variant_index);
+  // ri, rj are the radii of i and j.
   template <int Index>
-  void close_bonded(int i, int j, const double delta[3], double rsq, double *contact_history,
-                    int *contact_flags, double *force_i, double *torque_i, double *force_j,
-                    double *torque_j);
+  void close_bonded(const ClosePass &pass, int i, int j, double ri, double rj,
+                    const double delta[3], double rsq, double *contact_history, int *contact_flags,
+                    double *force_i, double *torque_i, double *force_j, double *torque_j);
 
  private:
   void connect_properties(PropertyRegistry &registry);
@@ -149,9 +164,18 @@ class BondGlue {
   BondConstants constants(const PairFrame &f) const;
   bool try_install(BondHistory &h, const PairFrame &f);
   PairFrame pair_frame(int i, int j, const double delta[3], double rsq, bool update) const;
+  static PairFrame close_frame(const ClosePass &pass, int i, int j, double ri, double rj,
+                               const double delta[3], double rsq);
+  static void frame_geometry(PairFrame &f, const double delta[3], double rsq);
+  static void frame_motion(PairFrame &f, const double *v1, const double *v2, const double *w1,
+                           const double *w2, double dt_s);
+  BondConstants constants(const PairFrame &f, const int *type) const;
   static void apply(const PairFrame &f, const BondForces &b, double *force_i, double *torque_i,
                     double *force_j, double *torque_j);
   void after_step(const PairFrame &f, const BondForces &b, const BondHistory &h);
+  void after_close_step(const ClosePass &pass, const PairFrame &f, const BondForces &b,
+                        const BondHistory &h);
+  void book_owned_step(const PairFrame &f, const BondForces &b, const BondHistory &h);
   [[gnu::noinline]] void record_break(const PairFrame &f, const BondForces &b,
                                       const BondHistory &h) const;
   [[gnu::noinline]] void collect_bond(const PairFrame &f, const BondHistory &h) const;
@@ -170,7 +194,7 @@ class BondGlue {
   bool moments_ = true, shear_failure_ = true, softening_ = true, elastic_unloading_ = false;
   double dt_safety_ = 0.8;
   bool dt_stop_ = true;  // dtSafetyAction error (true) or warn
-  int rotation_ = 0;  // 'rotation': 0 exact (quaternion), 1 project
+  int rotation_ = 0;     // 'rotation': 0 exact (quaternion), 1 project
   BondProperties p_;
   BondKernel kernel_ = nullptr;
   int variant_ = 0;

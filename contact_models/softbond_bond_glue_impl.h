@@ -260,6 +260,34 @@ inline PairFrame BondGlue::pair_frame(int i, int j, const double delta[3], doubl
   f.p2 = f.i_is_1 ? j : i;
   f.r1_m = atom->radius[f.p1];
   f.r2_m = atom->radius[f.p2];
+  frame_geometry(f, delta, rsq);
+  if (!update) {
+    zero3(f.k.dshear_m);
+    zero3(f.k.dtheta_rad);
+    f.k.spin_rad = 0.0;
+    return f;
+  }
+  frame_motion(f, atom->v[f.p1], atom->v[f.p2], atom->omega[f.p1], atom->omega[f.p2],
+               lmp_->update->dt);
+  return f;
+}
+
+// pair_frame() with what the pass fetched once and the radii the pair loop read.
+inline PairFrame BondGlue::close_frame(const ClosePass &pass, int i, int j, double ri, double rj,
+                                       const double delta[3], double rsq) {
+  PairFrame f;
+  f.i_is_1 = pass.tag[i] < pass.tag[j];
+  f.p1 = f.i_is_1 ? i : j;
+  f.p2 = f.i_is_1 ? j : i;
+  f.r1_m = f.i_is_1 ? ri : rj;
+  f.r2_m = f.i_is_1 ? rj : ri;
+  frame_geometry(f, delta, rsq);
+  frame_motion(f, pass.v[f.p1], pass.v[f.p2], pass.omega[f.p1], pass.omega[f.p2], pass.dt_s);
+  return f;
+}
+
+// Distance, unit normal n = (x2 - x1)/|x2 - x1| and lever arms, with f.i_is_1, r1 and r2 set.
+inline void BondGlue::frame_geometry(PairFrame &f, const double delta[3], double rsq) {
   const double sign = f.i_is_1 ? -1.0 : 1.0;  // delta = x_i - x_j; x2 - x1 = sign*delta
   const double dist = std::sqrt(rsq);
   const double scale = sign / dist;
@@ -269,15 +297,12 @@ inline PairFrame BondGlue::pair_frame(int i, int j, const double delta[3], doubl
   const double half_gap = 0.5 * (dist - f.r1_m - f.r2_m);
   f.arm1_m = f.r1_m + half_gap;
   f.arm2_m = f.r2_m + half_gap;
-  if (!update) {
-    zero3(k.dshear_m);
-    zero3(k.dtheta_rad);
-    k.spin_rad = 0.0;
-    return f;
-  }
-  const double dt = lmp_->update->dt;
-  const double *v1 = atom->v[f.p1], *v2 = atom->v[f.p2];
-  const double *w1 = atom->omega[f.p1], *w2 = atom->omega[f.p2];
+}
+
+// Increments of one step from the velocities and spins of particles 1 and 2.
+inline void BondGlue::frame_motion(PairFrame &f, const double *v1, const double *v2,
+                                   const double *w1, const double *w2, double dt) {
+  BondKinematics &k = f.k;
   // v_c = (v2 + w2 x (x_c - x2)) - (v1 + w1 x (x_c - x1)), x_c - x1 = arm1 n, x_c - x2 = -arm2 n
   double w1n[3], w2n[3], dv[3];
   cross3(w1, k.normal, w1n);
@@ -290,11 +315,13 @@ inline PairFrame BondGlue::pair_frame(int i, int j, const double delta[3], doubl
   }
   double wsum[3] = {w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]};
   k.spin_rad = 0.5 * dot3(wsum, k.normal) * dt;
-  return f;
 }
 
 inline BondConstants BondGlue::constants(const PairFrame &f) const {
-  const int *type = lmp_->atom->type;
+  return constants(f, lmp_->atom->type);
+}
+
+inline BondConstants BondGlue::constants(const PairFrame &f, const int *type) const {
   const PairParams &q = pair_params_[type[f.p1] * ntypes1_ + type[f.p2]];
   return bond_constants_prepared(q.radius_multiplier * std::min(f.r1_m, f.r2_m), f.r1_m + f.r2_m,
                                  q.modulus_Pa, q.inv_stiffness_ratio, q.beta, q.chi, q.tan_phi);
@@ -421,16 +448,31 @@ inline void BondGlue::contact(SurfacesCloseData &d, double kn_point, double ks_p
 
 // Break records and bond census of one bonded pair evaluation.
 inline void BondGlue::after_step(const PairFrame &f, const BondForces &b, const BondHistory &h) {
+  const SoftbondRuntime &rt = *rt_;
+  if (b.broke == BondBreak::None && !rt.count_bonds && !rt.collect_bonds) return;
+  if (owns_pair(f)) book_owned_step(f, b, h);
+}
+
+// after_step() of the specialised pair loop, with the runtime flags of the pass.
+inline void BondGlue::after_close_step(const ClosePass &pass, const PairFrame &f,
+                                       const BondForces &b, const BondHistory &h) {
+  if (b.broke == BondBreak::None && !pass.census) return;
+  // owns_pair(i, j) for the loop's local i: j local, or i the lower ID (i is 1).
+  if (f.i_is_1 || f.p1 < pass.nlocal) book_owned_step(f, b, h);
+}
+
+inline void BondGlue::book_owned_step(const PairFrame &f, const BondForces &b,
+                                      const BondHistory &h) {
   SoftbondRuntime &rt = *rt_;
   if (b.broke != BondBreak::None) {
-    if (rt.record_breaks && owns_pair(f)) record_break(f, b, h);
-  } else if ((rt.count_bonds || rt.collect_bonds) && owns_pair(f)) {
-    if (rt.count_bonds) {
-      ++rt.bonds_intact;
-      if (h.softened != 0.0) ++rt.bonds_softening;
-    }
-    if (rt.collect_bonds) collect_bond(f, h);
+    if (rt.record_breaks) record_break(f, b, h);
+    return;
   }
+  if (rt.count_bonds) {
+    ++rt.bonds_intact;
+    if (h.softened != 0.0) ++rt.bonds_softening;
+  }
+  if (rt.collect_bonds) collect_bond(f, h);
 }
 
 inline bool BondGlue::close_path_ready() const {
@@ -438,23 +480,31 @@ inline bool BondGlue::close_path_ready() const {
   return !is_wall_ && kernel_ && !dt_estimator_.busy() && !rt.install.pending && !rt.sum_energy;
 }
 
+inline ClosePass BondGlue::close_pass() const {
+  const LAMMPS_NS::Atom *atom = lmp_->atom;
+  const SoftbondRuntime &rt = *rt_;
+  return {atom->tag,   atom->type,   atom->radius,     atom->v,
+          atom->omega, atom->nlocal, lmp_->update->dt, rt.count_bonds || rt.collect_bonds};
+}
+
 // contact() for a bonded pair that does not touch (kn = ks = 0, kinematics updated), called
 // by the specialised pair loop (softbond_pair_style.h) with the forces and torques of i and j
 // to add to; only while close_path_ready().
 template <int Index>
-inline void BondGlue::close_bonded(int i, int j, const double delta[3], double rsq,
-                                   double *contact_history, int *contact_flags, double *force_i,
-                                   double *torque_i, double *force_j, double *torque_j) {
+inline void BondGlue::close_bonded(const ClosePass &pass, int i, int j, double ri, double rj,
+                                   const double delta[3], double rsq, double *contact_history,
+                                   int *contact_flags, double *force_i, double *torque_i,
+                                   double *force_j, double *torque_j) {
   // The 18 history doubles updated in place, no copy: BondHistory is 18 doubles without
   // padding (static_assert in bond_history.h), and every access to it is a double access.
   static_assert(std::is_standard_layout<BondHistory>::value, "BondHistory: plain doubles");
   BondHistory &h = *reinterpret_cast<BondHistory *>(contact_history + history_offset_);
-  const PairFrame f = pair_frame(i, j, delta, rsq, true);
+  const PairFrame f = close_frame(pass, i, j, ri, rj, delta, rsq);
   *contact_flags |= CONTACT_COHESION_MODEL;
-  const BondConstants c = constants(f);
+  const BondConstants c = constants(f, pass.type);
   const BondForces b = kernel_instance<Index>(c, h, f.k, rule_);
   apply(f, b, force_i, torque_i, force_j, torque_j);
-  after_step(f, b, h);
+  after_close_step(pass, f, b, h);
 }
 
 // Normal spring of a touching point contact: kn overlap^2 / 2 [J].

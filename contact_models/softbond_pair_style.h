@@ -129,12 +129,12 @@ class SoftbondGranular
   // A pair within the contact distance that does not touch: the bond if bonded; the flag of
   // a broken bond (its record is kept); the tangential history model's surfacesClose.
   template <int Index>
-  void close(int i, int j, double rsq, double *hist, int *flags, double *force_i, double *torque_i,
-             double *force_j, double *torque_j) {
+  void close(const ClosePass &pass, int i, int j, double rj, double rsq, double *hist, int *flags,
+             double *force_i, double *torque_i, double *force_j, double *torque_j) {
     const double state = hist[glue().history_offset()];
     if (state == kStateBonded)
-      glue().template close_bonded<Index>(i, j, sidata_.delta, rsq, hist, flags, force_i, torque_i,
-                                          force_j, torque_j);
+      glue().template close_bonded<Index>(pass, i, j, sidata_.radi, rj, sidata_.delta, rsq, hist,
+                                          flags, force_i, torque_i, force_j, torque_j);
     else if (state != kStateNone)
       *flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
     if (kTangentialHistory) {
@@ -170,6 +170,7 @@ class SoftbondGranular
     d.shearupdate = 1;
     double ghost_force[3] = {0.0, 0.0, 0.0};  // newton off: forces on ghosts are not kept
     double ghost_torque[3] = {0.0, 0.0, 0.0};
+    const ClosePass pass = glue().close_pass();
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       const double *xi = x[i];
@@ -184,7 +185,7 @@ class SoftbondGranular
         const int j = jlist[jj] & NEIGHMASK;
         const double delta[3] = {xi[0] - x[j][0], xi[1] - x[j][1], xi[2] - x[j][2]};
         const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
-        const double radsum = d.radi + radius[j];
+        const double rj = radius[j], radsum = d.radi + rj;
         if (!(rsq < close_factor * radsum * radsum)) continue;
         double *fj = j < nlocal ? f[j] : ghost_force;
         double *tj = j < nlocal ? torque[j] : ghost_torque;
@@ -193,7 +194,7 @@ class SoftbondGranular
         d.delta[2] = delta[2];
         if (rsq < radsum * radsum && model().checkSurfaceIntersect(d)) {
           d.j = j;
-          d.radj = radius[j];
+          d.radj = rj;
           d.rsq = rsq;
           d.radsum = radsum;
           d.contact_flags = &flags[jj];
@@ -202,7 +203,7 @@ class SoftbondGranular
           d.jtype = type[j];
           touching(pg, i, j, rsq, f[i], torque[i], fj, tj);
         } else {
-          close<Index>(i, j, rsq, &hist[dnum * jj], &flags[jj], f[i], torque[i], fj, tj);
+          close<Index>(pass, i, j, rj, rsq, &hist[dnum * jj], &flags[jj], f[i], torque[i], fj, tj);
         }
       }
     }

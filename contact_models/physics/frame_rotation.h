@@ -43,8 +43,9 @@ inline bool unit_copy(const double n[3], double out[3]) {
 inline void small_angle_cos_sin(double phi, double &c, double &s) {
   if (std::fabs(phi) < 1e-3) {
     const double p2 = phi * phi;
-    c = 1.0 - 0.5 * p2 + p2 * p2 / 24.0;
-    s = phi * (1.0 - p2 / 6.0 + p2 * p2 / 120.0);
+    constexpr double k24 = 1.0 / 24.0, k6 = 1.0 / 6.0, k120 = 1.0 / 120.0;
+    c = 1.0 - 0.5 * p2 + p2 * p2 * k24;
+    s = phi * (1.0 - p2 * k6 + p2 * p2 * k120);
     return;
   }
   c = std::cos(phi);

@@ -53,14 +53,16 @@ inline void small_angle_cos_sin(double phi, double &c, double &s) {
 }
 
 // The rotation of one step, built once and applied to every stored vector of a contact:
-// tilt from unit n_old to unit n_new, then spin about n_new, as one unit quaternion
+// tilt from unit n_old to unit n_new, then spin about n_new, as one quaternion
 // q = q_spin q_tilt; then re-projection onto the new plane (spec section 4.4).
-// q_tilt = (1 + c, n_old x n_new)/sqrt(2(1 + c)) is the minimal rotation (skipped for
-// antiparallel normals); q_spin = (cos(phi/2), sin(phi/2) n_new).
+// q_tilt = (1 + c, n_old x n_new) is the minimal rotation, left unnormalised (|q_tilt|^2 =
+// 2 (1 + c)) so that no square root is needed: the rotation divides by |q|^2 instead. It is
+// skipped (q_tilt = 1) for antiparallel normals. q_spin = (cos(phi/2), sin(phi/2) n_new).
 struct PlaneRotation {
-  double n[3];  // n_new [-]
-  double w;     // scalar part of q [-]
-  double u[3];  // vector part of q [-]
+  double n[3];   // n_new [-]
+  double w;      // scalar part of q [-]
+  double u[3];   // vector part of q [-]
+  double scale;  // 2 / |q|^2 [-]
 };
 
 inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_new[3],
@@ -69,11 +71,11 @@ inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_n
   copy3(n_new, r.n);
   const double c = dot3(n_old, n_new);
   double tw = 1.0, tu[3] = {0.0, 0.0, 0.0};  // q_tilt
+  r.scale = 2.0;
   if (c > -1.0 + 1e-12) {
     cross3(n_old, n_new, tu);
-    const double inv = 1.0 / std::sqrt(2.0 * (1.0 + c));
-    tw = (1.0 + c) * inv;
-    for (int i = 0; i < 3; ++i) tu[i] *= inv;
+    tw = 1.0 + c;
+    r.scale = 1.0 / tw;  // 2 / (2 (1 + c))
   }
   double ch, sh;  // cos, sin of phi/2
   small_angle_cos_sin(0.5 * spin_rad, ch, sh);
@@ -85,17 +87,17 @@ inline PlaneRotation make_plane_rotation(const double n_old[3], const double n_n
   return r;
 }
 
-// v' = v + 2w (u x v) + 2 u x (u x v), then v' - (v'.n) n. Works on local copies so
+// v' = v + (2/|q|^2) (w (u x v) + u x (u x v)), then v' - (v'.n) n. Works on local copies so
 // that the compiler need not assume v aliases r.
 inline void apply_plane_rotation(const PlaneRotation &r, double v[3]) {
   const double x = v[0], y = v[1], z = v[2];
-  const double u0 = r.u[0], u1 = r.u[1], u2 = r.u[2];
-  const double t0 = 2.0 * (u1 * z - u2 * y);  // t = 2 u x v
-  const double t1 = 2.0 * (u2 * x - u0 * z);
-  const double t2 = 2.0 * (u0 * y - u1 * x);
-  const double rx = x + r.w * t0 + (u1 * t2 - u2 * t1);
-  const double ry = y + r.w * t1 + (u2 * t0 - u0 * t2);
-  const double rz = z + r.w * t2 + (u0 * t1 - u1 * t0);
+  const double u0 = r.u[0], u1 = r.u[1], u2 = r.u[2], k = r.scale;
+  const double t0 = u1 * z - u2 * y;  // t = u x v
+  const double t1 = u2 * x - u0 * z;
+  const double t2 = u0 * y - u1 * x;
+  const double rx = x + k * (r.w * t0 + (u1 * t2 - u2 * t1));
+  const double ry = y + k * (r.w * t1 + (u2 * t0 - u0 * t2));
+  const double rz = z + k * (r.w * t2 + (u0 * t1 - u1 * t0));
   const double vn = r.n[0] * rx + r.n[1] * ry + r.n[2] * rz;  // re-projection
   v[0] = rx - vn * r.n[0];
   v[1] = ry - vn * r.n[1];

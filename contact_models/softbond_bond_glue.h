@@ -88,7 +88,6 @@ struct PairFrame {
 struct ClosePass {
   const int *tag;
   const int *type;
-  const double *radius;
   double **v;
   double **omega;
   int nlocal;

@@ -483,8 +483,13 @@ inline bool BondGlue::close_path_ready() const {
 inline ClosePass BondGlue::close_pass() const {
   const LAMMPS_NS::Atom *atom = lmp_->atom;
   const SoftbondRuntime &rt = *rt_;
-  return {atom->tag,   atom->type,   atom->radius,     atom->v,
-          atom->omega, atom->nlocal, lmp_->update->dt, rt.count_bonds || rt.collect_bonds};
+  return {atom->tag,
+          atom->type,
+          atom->v,
+          atom->omega,
+          atom->nlocal,
+          lmp_->update->dt,
+          rt.count_bonds || rt.collect_bonds};
 }
 
 // contact() for a bonded pair that does not touch (kn = ks = 0, kinematics updated), called

@@ -80,7 +80,7 @@ inline double bond_normal_update_N(const BondConstants &c, BondHistory &h, doubl
 enum class FrameUpdate { Exact, Project };
 
 // Tilt + spin of the stored in-plane vectors to the current plane (spec section 4.4), built
-// once for both vectors: exact (one unit quaternion, frame_rotation.h) or the projection and
+// once for both vectors: exact (one quaternion, frame_rotation.h) or the projection and
 // rescaling of frame_projection.h. n and h.normal_old are unit vectors.
 template <bool Moments, FrameUpdate Update = FrameUpdate::Exact>
 inline void bond_rotate_history(BondHistory &h, const double n[3], double spin_rad) {

@@ -8,7 +8,7 @@
 // Step 2 leaves a tilt of angle theta exact in direction for the component along the tilt
 // direction and for the one along the tilt axis separately; for a mixture the direction error
 // is O(theta^2) per step. Step 1 turns by atan(phi) instead of phi (O(phi^3) per step).
-// Compare frame_rotation.h (exact: one unit quaternion per step).
+// Compare frame_rotation.h (exact: one quaternion per step).
 #pragma once
 
 #include <cmath>

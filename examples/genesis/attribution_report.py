@@ -42,14 +42,14 @@ def report(a, rows, study_dir):
             lines += [f.read().rstrip(), ""]
     lines += ["## Effects against the baseline", "",
               "Each change is against the baseline on the same genesis seeds.", "",
-              "| factor | setting | ΔE | Δ(UCS/UTS) | ΔUCS | ΔUTS | seeds |",
+              "| factor | setting | ΔE | Δ(UCS/UTS) | ΔUCS | ΔUTS | seeds paired |",
               "|---|---|---|---|---|---|---|"]
     for (factor, label), st in groups.items():
         s = stats[(factor, label)]
         cells = [factor, label]
         for q in ("young_gpa", "ratio", "ucs_mpa", "uts_mpa"):
             cells.append(paired_delta(q, st, base_rows))
-        cells.append(str(len(st)))
+        cells.append(str(len(paired_seeds(st, base_rows))))
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", "## All settings", "",
               "| factor | setting | " + " | ".join(HEAD) + " |",
@@ -62,6 +62,12 @@ def report(a, rows, study_dir):
               "the fraction of them with a share above 0.5. `results.csv` has every run "
               "(seed, stop reasons, crack counts, wall and CPU time).", ""]
     return "\n".join(lines) + "\n"
+
+
+def paired_seeds(rows, base_rows):
+    """The genesis seeds on which both the setting and the baseline have results."""
+    base = {r["seed"] for r in base_rows if r.get("ucs_mpa") is not None}
+    return sorted({r["seed"] for r in rows if r.get("ucs_mpa") is not None} & base)
 
 
 def paired_delta(q, rows, base_rows):

@@ -25,7 +25,10 @@ def val(ms):
 
 
 def report(study, a, rows, pv, out_dir, wall_total, drv):
-    keys = sorted({(r["chi"], r["varpi"]) for r in rows}, key=lambda k: (k[1], k[0]))
+    # the whole grid, so that points not run yet show as "–" and verdicts over a partial
+    # series say so
+    keys = sorted({(r["chi"], r["varpi"]) for r in rows} | set(drv.grid(study, a)),
+                  key=lambda k: (k[1], k[0]))
     st = {q: drv.stats(rows, q) for q, _ in QUANTITIES + (("young_gpa", ""),)}
     paper = {q: drv.paper_lookup(pv, study, q) for q, _ in QUANTITIES}
     n_grid = sum(1 for _ in drv.grid(study, a)) * a.seeds
@@ -90,6 +93,15 @@ def verdict(ok):
     return "**holds**" if ok else "**does not hold**"
 
 
+def unmeasured(keys, st, varpi):
+    """A note naming the grid's χ at this ϖ that have no ratio yet: a verdict over a
+    partial series is provisional."""
+    miss = sorted(c for c, w in keys if w == varpi and not val(st["ratio"].get((c, w))))
+    if not miss:
+        return ""
+    return " (provisional: no ratio yet at χ = %s)" % ", ".join("%g" % c for c in miss)
+
+
 # ----------------------------------------------------------------------------
 # Claims
 # ----------------------------------------------------------------------------
@@ -122,8 +134,9 @@ def claims_table3(keys, st, paper, rows):
     if len(s) >= 3:
         best = max(s, key=lambda x: x[1])
         out.append("- The ratio peaks at χ* ≈ 20 for ϖ = 10 (paper: 18.63 at χ = 20): ours "
-                   "peaks at χ = %g with %.3g. %s" % (best[0], best[1],
-                                                      verdict(15 <= best[0] <= 25)))
+                   "peaks at χ = %g with %.3g. %s%s" % (best[0], best[1],
+                                                        verdict(15 <= best[0] <= 25),
+                                                        unmeasured(keys, st, 10.0)))
     u = series(st, "ucs_mpa", varpi=10.0)
     t = series(st, "uts_mpa", varpi=10.0)
     if len(u) >= 2:
@@ -198,16 +211,17 @@ def claims_fig11(keys, st, paper, rows):
         s = series(st, "ratio", varpi=w)
         if len(s) >= 3:
             best = max(s, key=lambda x: x[1])
-            out.append("- ϖ = %g: the ratio peaks at χ* ≈ %g (paper): ours at χ = %g (%.3g). %s"
+            out.append("- ϖ = %g: the ratio peaks at χ* ≈ %g (paper): ours at χ = %g (%.3g). %s%s"
                        % (w, chi_p, best[0], best[1],
-                          verdict(0.5 * chi_p <= best[0] <= 2.5 * chi_p and best[0] != s[-1][0])))
+                          verdict(0.5 * chi_p <= best[0] <= 2.5 * chi_p and best[0] != s[-1][0]),
+                          unmeasured(keys, st, w)))
     for w in (20.0, INF):
         s = series(st, "ratio", varpi=w)
         if len(s) >= 3:
             mono = all(b[1] >= 0.98 * a[1] for a, b in zip(s, s[1:]))
             out.append("- ϖ = %s: the ratio rises monotonically with χ (paper; 2 %% slack for "
-                       "seed noise): %s. %s" % (fmt(w), ", ".join("%g: %.3g" % x for x in s),
-                                                verdict(mono)))
+                       "seed noise): %s. %s%s" % (fmt(w), ", ".join("%g: %.3g" % x for x in s),
+                                                  verdict(mono), unmeasured(keys, st, w)))
     worst = None
     for chi in (0, 1, 2, 5, 10, 20):
         vals = [ms[0] for (c, w), ms in st["uts_mpa"].items() if c == chi and ms[0]]

@@ -165,6 +165,8 @@ class BondGlue {
   PairFrame pair_frame(int i, int j, const double delta[3], double rsq, bool update) const;
   static PairFrame close_frame(const ClosePass &pass, int i, int j, double ri, double rj,
                                const double delta[3], double rsq);
+  static PairFrame ordered_frame(const int *tag, int i, int j, double ri, double rj,
+                                 const double delta[3], double rsq);
   static void frame_geometry(PairFrame &f, const double delta[3], double rsq);
   static void frame_motion(PairFrame &f, const double *v1, const double *v2, const double *w1,
                            const double *w2, double dt_s);

@@ -254,13 +254,7 @@ inline PairFrame BondGlue::pair_frame(const SurfacesCloseData &d, bool update) c
 inline PairFrame BondGlue::pair_frame(int i, int j, const double delta[3], double rsq,
                                       bool update) const {
   LAMMPS_NS::Atom *atom = lmp_->atom;
-  PairFrame f;
-  f.i_is_1 = atom->tag[i] < atom->tag[j];
-  f.p1 = f.i_is_1 ? i : j;
-  f.p2 = f.i_is_1 ? j : i;
-  f.r1_m = atom->radius[f.p1];
-  f.r2_m = atom->radius[f.p2];
-  frame_geometry(f, delta, rsq);
+  PairFrame f = ordered_frame(atom->tag, i, j, atom->radius[i], atom->radius[j], delta, rsq);
   if (!update) {
     zero3(f.k.dshear_m);
     zero3(f.k.dtheta_rad);
@@ -275,14 +269,21 @@ inline PairFrame BondGlue::pair_frame(int i, int j, const double delta[3], doubl
 // pair_frame() with what the pass fetched once and the radii the pair loop read.
 inline PairFrame BondGlue::close_frame(const ClosePass &pass, int i, int j, double ri, double rj,
                                        const double delta[3], double rsq) {
+  PairFrame f = ordered_frame(pass.tag, i, j, ri, rj, delta, rsq);
+  frame_motion(f, pass.v[f.p1], pass.v[f.p2], pass.omega[f.p1], pass.omega[f.p2], pass.dt_s);
+  return f;
+}
+
+// Canonical order (particle 1 = lower atom ID) and geometry of the pair i, j of radii ri, rj.
+inline PairFrame BondGlue::ordered_frame(const int *tag, int i, int j, double ri, double rj,
+                                         const double delta[3], double rsq) {
   PairFrame f;
-  f.i_is_1 = pass.tag[i] < pass.tag[j];
+  f.i_is_1 = tag[i] < tag[j];
   f.p1 = f.i_is_1 ? i : j;
   f.p2 = f.i_is_1 ? j : i;
   f.r1_m = f.i_is_1 ? ri : rj;
   f.r2_m = f.i_is_1 ? rj : ri;
   frame_geometry(f, delta, rsq);
-  frame_motion(f, pass.v[f.p1], pass.v[f.p2], pass.omega[f.p1], pass.omega[f.p2], pass.dt_s);
   return f;
 }
 

@@ -49,7 +49,7 @@ def report(a, rows, study_dir):
         cells = [factor, label]
         for q in ("young_gpa", "ratio", "ucs_mpa", "uts_mpa"):
             cells.append(paired_delta(q, st, base_rows))
-        cells.append(str(len(paired_seeds(st, base_rows))))
+        cells.append(str(len(seed_pairs("ucs_mpa", st, base_rows))))
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", "## All settings", "",
               "| factor | setting | " + " | ".join(HEAD) + " |",
@@ -64,18 +64,17 @@ def report(a, rows, study_dir):
     return "\n".join(lines) + "\n"
 
 
-def paired_seeds(rows, base_rows):
-    """The genesis seeds on which both the setting and the baseline have results."""
-    base = {r["seed"] for r in base_rows if r.get("ucs_mpa") is not None}
-    return sorted({r["seed"] for r in rows if r.get("ucs_mpa") is not None} & base)
+def seed_pairs(q, rows, base_rows):
+    """(setting, baseline) values of quantity q on each genesis seed where both have one."""
+    base = {r["seed"]: r.get(q) for r in base_rows}
+    pairs = [(r.get(q), base.get(r["seed"])) for r in rows]
+    return [(v, b) for v, b in pairs if v is not None and b is not None]
 
 
 def paired_delta(q, rows, base_rows):
     """Change of quantity q against the baseline on the same genesis seeds only, so that a
     setting run on fewer seeds is not compared with a baseline averaged over more."""
-    base = {r["seed"]: r.get(q) for r in base_rows}
-    pairs = [(r.get(q), base.get(r["seed"])) for r in rows]
-    pairs = [(v, b) for v, b in pairs if v is not None and b is not None]
+    pairs = seed_pairs(q, rows, base_rows)
     if not pairs:
         return "–"
     mean_v = sum(v for v, _ in pairs) / len(pairs)

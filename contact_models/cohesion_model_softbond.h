@@ -33,6 +33,7 @@ class CohesionModel<COHESION_SOFTBOND> : public CohesionModelBase {
   void connectToProperties(PropertyRegistry &registry) { glue_.connect(registry); }
 
   void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
+    if (glue_.bonds_done_by_loop()) return;  // the specialised pair loop did the bond
     glue_.contact(sidata, sidata.kn, sidata.kt, i_forces, j_forces);
   }
   void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces) {

@@ -148,7 +148,11 @@ class BondGlue {
   int history_offset() const { return history_offset_; }
   int variant() const { return variant_; }
   ClosePass close_pass() const;
-  // contact() for a bonded pair that does not touch, kernel variant Index (see variant_index);
+  // While set, the cohesion model skips contact() for touching pairs: the specialised pair loop
+  // has done the bond part of each pair itself (close_bonded) before the contact models run.
+  void set_bonds_done_by_loop(bool done) { bonds_done_by_loop_ = done; }
+  bool bonds_done_by_loop() const { return bonds_done_by_loop_; }
+  // contact() for a bonded pair, touching or not, kernel variant Index (see variant_index);
   // ri, rj are the radii of i and j.
   template <int Index>
   void close_bonded(const ClosePass &pass, int i, int j, double ri, double rj,
@@ -191,6 +195,7 @@ class BondGlue {
 
   LAMMPS_NS::LAMMPS *lmp_;
   bool is_wall_;
+  bool bonds_done_by_loop_ = false;
   int history_offset_ = -1;
   bool moments_ = true, shear_failure_ = true, softening_ = true, elastic_unloading_ = false;
   double dt_safety_ = 0.8;

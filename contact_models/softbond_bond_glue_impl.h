@@ -493,9 +493,9 @@ inline ClosePass BondGlue::close_pass() const {
           rt.count_bonds || rt.collect_bonds};
 }
 
-// contact() for a bonded pair that does not touch (kn = ks = 0, kinematics updated), called
-// by the specialised pair loop (softbond_pair_style.h) with the forces and torques of i and j
-// to add to; only while close_path_ready().
+// contact() for a bonded pair (kinematics updated; the point-contact stiffnesses enter only the
+// energy sum and the time-step estimate, both off while close_path_ready()), called by the
+// specialised pair loop (softbond_pair_style.h) with the forces and torques of i and j to add to.
 template <int Index>
 inline void BondGlue::close_bonded(const ClosePass &pass, int i, int j, double ri, double rj,
                                    const double delta[3], double rsq, double *contact_history,

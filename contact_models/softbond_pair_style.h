@@ -1,10 +1,11 @@
 // Specialised pair loop of 'pair_style gran model pfc/linear tangential
 // history|history/objective|off cohesion softbond'. LIGGGHTS's generic PairStyles::Granular loop
 // (pair_gran_base.h) fills a SurfacesCloseData and two ForceData for every neighbour pair and
-// dispatches through every sub-model. For the pairs that do not touch, the only work of this model
-// combination is the bond of a bonded pair, and for the rest setting or clearing contact flags and
-// zeroing the tangential history: this loop does exactly that, adding bond forces straight to f and
-// torque. Touching pairs go through the contact models as in the generic loop. Whenever a pass
+// dispatches through every sub-model. This loop computes the bond of every bonded pair itself,
+// touching or not, with the kernel inlined, adding its forces straight to f and torque. For the
+// pairs that do not touch, the rest is setting or clearing contact flags and zeroing the
+// tangential history. Touching pairs then go through the contact models as in the generic loop,
+// with the cohesion model's own bond step switched off for the pass. Whenever a pass
 // needs a feature the fast loop does not handle (energy/virial tally, compute pair/gran/local,
 // contact force storage, multicontact, predefined insertion, rigid bodies, bond installation, the
 // critical-time-step estimate, fix softbond/energy, a computeflag or shearupdate pass off), the
@@ -12,6 +13,7 @@
 #ifndef SOFTBOND_PAIR_STYLE_H
 #define SOFTBOND_PAIR_STYLE_H
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <utility>
@@ -76,7 +78,9 @@ class SoftbondGranular
     model().beginPass(sidata_, i_forces_, j_forces_);
     static constexpr std::array<Loop, kVariants> loops =
         loop_table(std::make_integer_sequence<int, kVariants>());
+    glue().set_bonds_done_by_loop(true);
     (this->*loops[glue().variant()])(pg);
+    glue().set_bonds_done_by_loop(false);
     model().endPass(sidata_, i_forces_, j_forces_);
   }
 
@@ -94,7 +98,8 @@ class SoftbondGranular
            glue().close_path_ready();
   }
 
-  // The generic loop's treatment of a touching pair (pair_gran_base.h), with relax = 1.
+  // The generic loop's treatment of a touching pair (pair_gran_base.h), with relax = 1; the
+  // cohesion model does nothing here (set_bonds_done_by_loop), bond() came first.
   [[gnu::noinline]] void touching(LAMMPS_NS::PairGran *pg, int i, int j, double rsq,
                                   double *force_i, double *torque_i, double *force_j,
                                   double *torque_j) {
@@ -126,17 +131,27 @@ class SoftbondGranular
     }
   }
 
-  // A pair within the contact distance that does not touch: the bond if bonded; the flag of
-  // a broken bond (its record is kept); the tangential history model's surfacesClose.
+  // The cohesion part of a pair within the contact distance, touching or not: the bond if
+  // bonded; the flag of a broken bond (its record is kept).
   template <int Index>
-  void close(const ClosePass &pass, int i, int j, double rj, double rsq, double *hist, int *flags,
-             double *force_i, double *torque_i, double *force_j, double *torque_j) {
+  void bond(const ClosePass &pass, int i, int j, double ri, double rj, const double delta[3],
+            double rsq, double *hist, int *flags, double *force_i, double *torque_i,
+            double *force_j, double *torque_j) {
     const double state = hist[glue().history_offset()];
     if (state == kStateBonded)
-      glue().template close_bonded<Index>(pass, i, j, sidata_.radi, rj, sidata_.delta, rsq, hist,
-                                          flags, force_i, torque_i, force_j, torque_j);
+      glue().template close_bonded<Index>(pass, i, j, ri, rj, delta, rsq, hist, flags, force_i,
+                                          torque_i, force_j, torque_j);
     else if (state != kStateNone)
       *flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
+  }
+
+  // A pair within the contact distance that does not touch: bond(), then the tangential
+  // history model's surfacesClose.
+  template <int Index>
+  void close(const ClosePass &pass, int i, int j, double ri, double rj, const double delta[3],
+             double rsq, double *hist, int *flags, double *force_i, double *torque_i,
+             double *force_j, double *torque_j) {
+    bond<Index>(pass, i, j, ri, rj, delta, rsq, hist, flags, force_i, torque_i, force_j, torque_j);
     if (kTangentialHistory) {
       *flags &= ~LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
       double *shear = hist + tangential_offset_;
@@ -177,22 +192,23 @@ class SoftbondGranular
       int *flags = first_flags[i];
       double *hist = first_hist[i];
       const int *jlist = list->firstneigh[i];
+      const double ri = radius[i];
       d.i = i;
-      d.radi = radius[i];
+      d.radi = ri;
       d.v_i = v[i];
       d.itype = type[i];
-      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int jnum = list->numneigh[i];
+      for (int jj = 0; jj < jnum; ++jj) {
         const int j = jlist[jj] & NEIGHMASK;
         const double delta[3] = {xi[0] - x[j][0], xi[1] - x[j][1], xi[2] - x[j][2]};
         const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
-        const double rj = radius[j], radsum = d.radi + rj;
+        const double rj = radius[j], radsum = ri + rj;
         if (!(rsq < close_factor * radsum * radsum)) continue;
         double *fj = j < nlocal ? f[j] : ghost_force;
         double *tj = j < nlocal ? torque[j] : ghost_torque;
-        d.delta[0] = delta[0];
-        d.delta[1] = delta[1];
-        d.delta[2] = delta[2];
-        if (rsq < radsum * radsum && model().checkSurfaceIntersect(d)) {
+        const bool touches = rsq < radsum * radsum;
+        if (touches) std::copy(delta, delta + 3, d.delta);  // the contact models read d.delta
+        if (touches && model().checkSurfaceIntersect(d)) {
           d.j = j;
           d.radj = rj;
           d.rsq = rsq;
@@ -201,9 +217,12 @@ class SoftbondGranular
           d.contact_history = &hist[dnum * jj];
           d.v_j = v[j];
           d.jtype = type[j];
+          bond<Index>(pass, i, j, ri, rj, delta, rsq, &hist[dnum * jj], &flags[jj], f[i], torque[i],
+                      fj, tj);
           touching(pg, i, j, rsq, f[i], torque[i], fj, tj);
         } else {
-          close<Index>(pass, i, j, rj, rsq, &hist[dnum * jj], &flags[jj], f[i], torque[i], fj, tj);
+          close<Index>(pass, i, j, ri, rj, delta, rsq, &hist[dnum * jj], &flags[jj], f[i],
+                       torque[i], fj, tj);
         }
       }
     }

@@ -116,15 +116,18 @@ def bench5k(out):
 
 def main():
     out = sys.argv[1]
-    parts = ("ucs100k-np2", "ucs12k-np1", "relax100k-np1", "relax12k-np2")
+    parts = ("ucs100k-np2", "ucs12k-np1", "relax100k-np1", "relax12k-np2", "relax100k-np2")
     res = {p: load(out, p) for p in parts}
     for p in parts:
-        print(scale_line(p, res[p]) if res[p] else partial_line(out, p))
-    for case, one, two in (("100k", "relax100k-np1", "ucs100k-np2"), ("12k", "ucs12k-np1", "relax12k-np2")):
+        if res[p] or p != "relax100k-np2":
+            print(scale_line(p, res[p]) if res[p] else partial_line(out, p))
+    # the 100k 2-rank relaxation: its own short part if it ran, else the first 2000 steps of the UCS test
+    two100k = "relax100k-np2" if res["relax100k-np2"] else "ucs100k-np2"
+    for case, one, two in (("100k", "relax100k-np1", two100k), ("12k", "ucs12k-np1", "relax12k-np2")):
         t1, t2 = relax_seconds(out, one, res[one]), relax_seconds(out, two, res[two])
         if t1 and t2:
-            print("EFFICIENCY case=%s kind=strong np1_relax_loop_s=%.2f np2_relax_loop_s=%.2f speedup=%.3f "
-                  "efficiency_pct=%.1f" % (case, t1, t2, t1 / t2, 100 * t1 / (2 * t2)))
+            print("EFFICIENCY case=%s kind=strong np1_part=%s np2_part=%s np1_relax_loop_s=%.2f np2_relax_loop_s=%.2f "
+                  "speedup=%.3f efficiency_pct=%.1f" % (case, one, two, t1, t2, t1 / t2, 100 * t1 / (2 * t2)))
         else:
             print("EFFICIENCY case=%s kind=strong missing" % case)
     b = bench5k(out)

@@ -154,6 +154,33 @@ TEST(BondedBlock, RestartMidRunNeitherLosesNorRepeatsCracksAndKeepsForces) {
   }
 }
 
+TEST(BondedBlock, SpecialisedPairLoopMatchesTheGenericContactChainInCompressionAndTension) {
+  // fix softbond/energy (-var generic 1) sends every pass through LIGGGHTS's generic contact
+  // chain; without it the specialised loop computes every bond itself. Compression makes the
+  // bonded neighbours touch (bond, point contact and friction spring in one pair), tension
+  // opens them (bond only). Both must break the same bonds at the same steps.
+  for (const char *v : {"-0.2", "0.2"}) {
+    const Vars fast = {{"mode", "pull"}, {"steps", "10000"}, {"v", v}};
+    Vars generic = fast;
+    generic.push_back({"generic", "1"});
+    const SceneRun a = block(fast), b = block(generic);
+    const auto ca = cracks_of(a), cb = cracks_of(b);
+    ASSERT_GT(ca.size(), 5u) << "v = " << v << ": some bonds must break";
+    EXPECT_EQ(ca, cb) << "v = " << v << ": same cracks at the same steps";
+    const auto fa = read_table(a.file("pull.txt")), fb = read_table(b.file("pull.txt"));
+    ASSERT_EQ(fa.size(), fb.size());
+    for (size_t k = 0; k < fa.size(); ++k) {
+      // The two paths add a pair's bond, contact and friction forces to the atoms in another
+      // order, so they differ by round-off (~1e-16 relative per step), which the failing
+      // block amplifies. Measured over these 10,000 steps: at most 5.1e-7 N (compression,
+      // forces up to 6.0e4 N) and 1.3e-5 N (tension, up to 1.4e4 N); 1e-3 N is about 80x
+      // that and still 1e-7 of the force, far below any missing or doubled force term.
+      EXPECT_NEAR(fa[k][1], fb[k][1], 1e-3) << "v = " << v << ", step " << fa[k][0];
+      EXPECT_EQ(fa[k][3], fb[k][3]) << "v = " << v << ": intact bonds, step " << fa[k][0];
+    }
+  }
+}
+
 TEST(BondedBlock, LowShearStrengthProducesShearCracks) {
   const SceneRun run = block({{"mode", "pull"}, {"steps", "8000"}, {"tau", "3e6"}});
   int shear = 0;

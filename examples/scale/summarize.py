@@ -119,10 +119,10 @@ def main():
     parts = ("ucs100k-np2", "ucs12k-np1", "relax100k-np1", "relax12k-np2", "relax100k-np2")
     res = {p: load(out, p) for p in parts}
     for p in parts:
-        if res[p] or p != "relax100k-np2":
+        if res[p] or p != "relax100k-np2" or os.path.isdir(os.path.join(out, p)):
             print(scale_line(p, res[p]) if res[p] else partial_line(out, p))
     # the 100k 2-rank relaxation: its own short part if it ran, else the first 2000 steps of the UCS test
-    two100k = "relax100k-np2" if res["relax100k-np2"] else "ucs100k-np2"
+    two100k = "relax100k-np2" if relax_seconds(out, "relax100k-np2", res["relax100k-np2"]) else "ucs100k-np2"
     for case, one, two in (("100k", "relax100k-np1", two100k), ("12k", "ucs12k-np1", "relax12k-np2")):
         t1, t2 = relax_seconds(out, one, res[one]), relax_seconds(out, two, res[two])
         if t1 and t2:

@@ -169,6 +169,10 @@ TEST(BondedBlock, SpecialisedPairLoopMatchesTheGenericContactChainInCompressionA
     EXPECT_EQ(ca, cb) << "v = " << v << ": same cracks at the same steps";
     const auto fa = read_table(a.file("pull.txt")), fb = read_table(b.file("pull.txt"));
     ASSERT_EQ(fa.size(), fb.size());
+    bool differs = false;  // the paths sum in another order: identical output = same path
+    for (size_t k = 0; k < fa.size(); ++k) differs = differs || fa[k][1] != fb[k][1];
+    EXPECT_TRUE(differs) << "v = " << v << ": bitwise equal runs, so the specialised loop did "
+                         << "not run (a fast_pass() condition?)";
     for (size_t k = 0; k < fa.size(); ++k) {
       // The two paths add a pair's bond, contact and friction forces to the atoms in another
       // order, so they differ by round-off (~1e-16 relative per step), which the failing

@@ -84,8 +84,8 @@ struct PairFrame {
 };
 
 // What the specialised pair loop's bonded pairs read, fetched once per pass instead of once
-// per pair (close_pass()).
-struct ClosePass {
+// per pair (loop_pass()).
+struct LoopPass {
   const int *tag;
   const int *type;
   double **v;
@@ -144,20 +144,20 @@ class BondGlue {
                LIGGGHTS::ContactModels::ForceData &j_forces);
 
   // Fast path of the specialised pair loop (softbond_pair_style.h).
-  bool close_path_ready() const;
+  bool loop_path_ready() const;
   int history_offset() const { return history_offset_; }
   int variant() const { return variant_; }
-  ClosePass close_pass() const;
+  LoopPass loop_pass() const;
   // While set, the cohesion model skips contact() for touching pairs: the specialised pair loop
-  // has done the bond part of each pair itself (close_bonded) before the contact models run.
+  // has done the bond part of each pair itself (loop_bonded) before the contact models run.
   void set_bonds_done_by_loop(bool done) { bonds_done_by_loop_ = done; }
   bool bonds_done_by_loop() const { return bonds_done_by_loop_; }
   // contact() for a bonded pair, touching or not, kernel variant Index (see variant_index);
   // ri, rj are the radii of i and j.
   template <int Index>
-  void close_bonded(const ClosePass &pass, int i, int j, double ri, double rj,
-                    const double delta[3], double rsq, double *contact_history, int *contact_flags,
-                    double *force_i, double *torque_i, double *force_j, double *torque_j);
+  void loop_bonded(const LoopPass &pass, int i, int j, double ri, double rj, const double delta[3],
+                   double rsq, double *contact_history, int *contact_flags, double *force_i,
+                   double *torque_i, double *force_j, double *torque_j);
 
  private:
   void connect_properties(PropertyRegistry &registry);
@@ -167,8 +167,8 @@ class BondGlue {
   BondConstants constants(const PairFrame &f) const;
   bool try_install(BondHistory &h, const PairFrame &f);
   PairFrame pair_frame(int i, int j, const double delta[3], double rsq, bool update) const;
-  static PairFrame close_frame(const ClosePass &pass, int i, int j, double ri, double rj,
-                               const double delta[3], double rsq);
+  static PairFrame loop_frame(const LoopPass &pass, int i, int j, double ri, double rj,
+                              const double delta[3], double rsq);
   static PairFrame ordered_frame(const int *tag, int i, int j, double ri, double rj,
                                  const double delta[3], double rsq);
   static void frame_geometry(PairFrame &f, const double delta[3], double rsq);
@@ -178,8 +178,8 @@ class BondGlue {
   static void apply(const PairFrame &f, const BondForces &b, double *force_i, double *torque_i,
                     double *force_j, double *torque_j);
   void after_step(const PairFrame &f, const BondForces &b, const BondHistory &h);
-  void after_close_step(const ClosePass &pass, const PairFrame &f, const BondForces &b,
-                        const BondHistory &h);
+  void after_loop_step(const LoopPass &pass, const PairFrame &f, const BondForces &b,
+                       const BondHistory &h);
   void book_owned_step(const PairFrame &f, const BondForces &b, const BondHistory &h);
   [[gnu::noinline]] void record_break(const PairFrame &f, const BondForces &b,
                                       const BondHistory &h) const;

@@ -267,8 +267,8 @@ inline PairFrame BondGlue::pair_frame(int i, int j, const double delta[3], doubl
 }
 
 // pair_frame() with what the pass fetched once and the radii the pair loop read.
-inline PairFrame BondGlue::close_frame(const ClosePass &pass, int i, int j, double ri, double rj,
-                                       const double delta[3], double rsq) {
+inline PairFrame BondGlue::loop_frame(const LoopPass &pass, int i, int j, double ri, double rj,
+                                      const double delta[3], double rsq) {
   PairFrame f = ordered_frame(pass.tag, i, j, ri, rj, delta, rsq);
   frame_motion(f, pass.v[f.p1], pass.v[f.p2], pass.omega[f.p1], pass.omega[f.p2], pass.dt_s);
   return f;
@@ -455,8 +455,8 @@ inline void BondGlue::after_step(const PairFrame &f, const BondForces &b, const 
 }
 
 // after_step() of the specialised pair loop, with the runtime flags of the pass.
-inline void BondGlue::after_close_step(const ClosePass &pass, const PairFrame &f,
-                                       const BondForces &b, const BondHistory &h) {
+inline void BondGlue::after_loop_step(const LoopPass &pass, const PairFrame &f, const BondForces &b,
+                                      const BondHistory &h) {
   if (b.broke == BondBreak::None && !pass.census) return;
   // owns_pair(i, j) for the loop's local i: j local, or i the lower ID (i is 1).
   if (f.i_is_1 || f.p1 < pass.nlocal) book_owned_step(f, b, h);
@@ -476,12 +476,12 @@ inline void BondGlue::book_owned_step(const PairFrame &f, const BondForces &b,
   if (rt.collect_bonds) collect_bond(f, h);
 }
 
-inline bool BondGlue::close_path_ready() const {
+inline bool BondGlue::loop_path_ready() const {
   const SoftbondRuntime &rt = *rt_;
   return !is_wall_ && kernel_ && !dt_estimator_.busy() && !rt.install.pending && !rt.sum_energy;
 }
 
-inline ClosePass BondGlue::close_pass() const {
+inline LoopPass BondGlue::loop_pass() const {
   const LAMMPS_NS::Atom *atom = lmp_->atom;
   const SoftbondRuntime &rt = *rt_;
   return {atom->tag,
@@ -494,23 +494,23 @@ inline ClosePass BondGlue::close_pass() const {
 }
 
 // contact() for a bonded pair (kinematics updated; the point-contact stiffnesses enter only the
-// energy sum and the time-step estimate, both off while close_path_ready()), called by the
+// energy sum and the time-step estimate, both off while loop_path_ready()), called by the
 // specialised pair loop (softbond_pair_style.h) with the forces and torques of i and j to add to.
 template <int Index>
-inline void BondGlue::close_bonded(const ClosePass &pass, int i, int j, double ri, double rj,
-                                   const double delta[3], double rsq, double *contact_history,
-                                   int *contact_flags, double *force_i, double *torque_i,
-                                   double *force_j, double *torque_j) {
+inline void BondGlue::loop_bonded(const LoopPass &pass, int i, int j, double ri, double rj,
+                                  const double delta[3], double rsq, double *contact_history,
+                                  int *contact_flags, double *force_i, double *torque_i,
+                                  double *force_j, double *torque_j) {
   // The 18 history doubles updated in place, no copy: BondHistory is 18 doubles without
   // padding (static_assert in bond_history.h), and every access to it is a double access.
   static_assert(std::is_standard_layout<BondHistory>::value, "BondHistory: plain doubles");
   BondHistory &h = *reinterpret_cast<BondHistory *>(contact_history + history_offset_);
-  const PairFrame f = close_frame(pass, i, j, ri, rj, delta, rsq);
+  const PairFrame f = loop_frame(pass, i, j, ri, rj, delta, rsq);
   *contact_flags |= CONTACT_COHESION_MODEL;
   const BondConstants c = constants(f, pass.type);
   const BondForces b = kernel_instance<Index>(c, h, f.k, rule_);
   apply(f, b, force_i, torque_i, force_j, torque_j);
-  after_close_step(pass, f, b, h);
+  after_loop_step(pass, f, b, h);
 }
 
 // Normal spring of a touching point contact: kn overlap^2 / 2 [J].

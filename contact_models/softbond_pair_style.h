@@ -95,7 +95,7 @@ class SoftbondGranular
            !pg->store_sum_normal_force() && !pg->fr_pair() && !(pg->cpl() && addflag) &&
            !lmp->atom->shapetype_flag && lmp->atom->sphere_flag && lmp->atom->rmass &&
            pg->listgranhistory && lmp->modify->n_fixes_style("insert/stream/predefined") == 0 &&
-           glue().close_path_ready();
+           glue().loop_path_ready();
   }
 
   // The generic loop's treatment of a touching pair (pair_gran_base.h), with relax = 1; the
@@ -134,13 +134,13 @@ class SoftbondGranular
   // The cohesion part of a pair within the contact distance, touching or not: the bond if
   // bonded; the flag of a broken bond (its record is kept).
   template <int Index>
-  void bond(const ClosePass &pass, int i, int j, double ri, double rj, const double delta[3],
+  void bond(const LoopPass &pass, int i, int j, double ri, double rj, const double delta[3],
             double rsq, double *hist, int *flags, double *force_i, double *torque_i,
             double *force_j, double *torque_j) {
     const double state = hist[glue().history_offset()];
     if (state == kStateBonded)
-      glue().template close_bonded<Index>(pass, i, j, ri, rj, delta, rsq, hist, flags, force_i,
-                                          torque_i, force_j, torque_j);
+      glue().template loop_bonded<Index>(pass, i, j, ri, rj, delta, rsq, hist, flags, force_i,
+                                         torque_i, force_j, torque_j);
     else if (state != kStateNone)
       *flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
   }
@@ -148,7 +148,7 @@ class SoftbondGranular
   // A pair within the contact distance that does not touch: bond(), then the tangential
   // history model's surfacesClose.
   template <int Index>
-  void close(const ClosePass &pass, int i, int j, double ri, double rj, const double delta[3],
+  void close(const LoopPass &pass, int i, int j, double ri, double rj, const double delta[3],
              double rsq, double *hist, int *flags, double *force_i, double *torque_i,
              double *force_j, double *torque_j) {
     bond<Index>(pass, i, j, ri, rj, delta, rsq, hist, flags, force_i, torque_i, force_j, torque_j);
@@ -185,7 +185,7 @@ class SoftbondGranular
     d.shearupdate = 1;
     double ghost_force[3] = {0.0, 0.0, 0.0};  // newton off: forces on ghosts are not kept
     double ghost_torque[3] = {0.0, 0.0, 0.0};
-    const ClosePass pass = glue().close_pass();
+    const LoopPass pass = glue().loop_pass();
     for (int ii = 0; ii < list->inum; ++ii) {
       const int i = list->ilist[ii];
       const double *xi = x[i];

@@ -127,6 +127,21 @@ TEST(BondedBlock, PullRecordsTheSameCracksExactlyOnceOnOneAndTwoRanks) {
   EXPECT_EQ(thermo.back()[4] + thermo.back()[5], double(c1.size())) << "counts match the table";
 }
 
+TEST(BondedBlock, CompressionBreaksTheSameBondsAtTheSameStepsOnOneAndTwoRanks) {
+  // In compression the bonded neighbours touch, so the specialised loop computes their bond
+  // and then runs the contact models, also for pairs whose j is a ghost atom on 2 ranks.
+  const SceneRun made = block({{"mode", "make"}});
+  const Vars vars = {{"mode", "pull"}, {"steps", "10000"}, {"v", "-0.2"}, {"fromdata", "1"}};
+  const SceneRun one = run_scene_in(sibling_dir(made, "-np1"), "block.in", vars, 1);
+  const SceneRun two = run_scene_in(sibling_dir(made, "-np2"), "block.in", vars, 2);
+  ASSERT_EQ(one.exit_code, 0) << one.screen.substr(0, 3000);
+  ASSERT_EQ(two.exit_code, 0) << two.screen.substr(0, 3000);
+  const auto c1 = cracks_of(one), c2 = cracks_of(two);
+  ASSERT_GT(c1.size(), 5u) << "some bonds must break in compression";
+  EXPECT_EQ(pairs_and_modes(c2).size(), c2.size()) << "no bond recorded twice (2 ranks)";
+  EXPECT_EQ(c1, c2) << "same bonds, modes and steps";
+}
+
 TEST(BondedBlock, RestartMidRunNeitherLosesNorRepeatsCracksAndKeepsForces) {
   const Vars vars = {{"mode", "pull"}, {"steps", "10000"}};
   const SceneRun whole = block(vars);

@@ -17,6 +17,7 @@
 #include <regex>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "scene_runner.h"
 
@@ -65,6 +66,18 @@ std::string sibling_dir(const SceneRun &from, const std::string &suffix) {
   return dir;
 }
 
+// The block run with `vars` on 1 and on 2 ranks. create_atoms numbers atoms by MPI layout, so
+// both runs read one data file (mode make).
+std::pair<SceneRun, SceneRun> on_one_and_two_ranks(Vars vars) {
+  const SceneRun made = block({{"mode", "make"}});
+  vars.push_back({"fromdata", "1"});
+  SceneRun one = run_scene_in(sibling_dir(made, "-np1"), "block.in", vars, 1);
+  SceneRun two = run_scene_in(sibling_dir(made, "-np2"), "block.in", vars, 2);
+  EXPECT_EQ(one.exit_code, 0) << one.screen.substr(0, 3000);
+  EXPECT_EQ(two.exit_code, 0) << two.screen.substr(0, 3000);
+  return {one, two};
+}
+
 double max_relative_drift(const std::vector<std::vector<double>> &rows, int col) {
   double worst = 0.0;
   for (const auto &r : rows) worst = std::max(worst, std::fabs(r[col] / rows[0][col] - 1.0));
@@ -110,13 +123,8 @@ TEST(BondedBlock, StaysStableAtNinetyPercentOfThePrintedCriticalTimestep) {
 }
 
 TEST(BondedBlock, PullRecordsTheSameCracksExactlyOnceOnOneAndTwoRanks) {
-  // create_atoms numbers atoms by MPI layout, so both runs read one data file.
-  const SceneRun made = block({{"mode", "make"}});
-  const Vars vars = {{"mode", "pull"}, {"steps", "10000"}, {"sigsd", "1.5e6"}, {"fromdata", "1"}};
-  const SceneRun one = run_scene_in(sibling_dir(made, "-np1"), "block.in", vars, 1);
-  const SceneRun two = run_scene_in(sibling_dir(made, "-np2"), "block.in", vars, 2);
-  ASSERT_EQ(one.exit_code, 0) << one.screen.substr(0, 3000);
-  ASSERT_EQ(two.exit_code, 0) << two.screen.substr(0, 3000);
+  const auto [one, two] =
+      on_one_and_two_ranks({{"mode", "pull"}, {"steps", "10000"}, {"sigsd", "1.5e6"}});
   const auto c1 = cracks_of(one), c2 = cracks_of(two);
   ASSERT_GT(c1.size(), 50u) << "the block failed";
   EXPECT_EQ(pairs_and_modes(c1).size(), c1.size()) << "no bond recorded twice (1 rank)";
@@ -130,12 +138,8 @@ TEST(BondedBlock, PullRecordsTheSameCracksExactlyOnceOnOneAndTwoRanks) {
 TEST(BondedBlock, CompressionBreaksTheSameBondsAtTheSameStepsOnOneAndTwoRanks) {
   // In compression the bonded neighbours touch, so the specialised loop computes their bond
   // and then runs the contact models, also for pairs whose j is a ghost atom on 2 ranks.
-  const SceneRun made = block({{"mode", "make"}});
-  const Vars vars = {{"mode", "pull"}, {"steps", "10000"}, {"v", "-0.2"}, {"fromdata", "1"}};
-  const SceneRun one = run_scene_in(sibling_dir(made, "-np1"), "block.in", vars, 1);
-  const SceneRun two = run_scene_in(sibling_dir(made, "-np2"), "block.in", vars, 2);
-  ASSERT_EQ(one.exit_code, 0) << one.screen.substr(0, 3000);
-  ASSERT_EQ(two.exit_code, 0) << two.screen.substr(0, 3000);
+  const auto [one, two] =
+      on_one_and_two_ranks({{"mode", "pull"}, {"steps", "10000"}, {"v", "-0.2"}});
   const auto c1 = cracks_of(one), c2 = cracks_of(two);
   ASSERT_GT(c1.size(), 5u) << "some bonds must break in compression";
   EXPECT_EQ(pairs_and_modes(c2).size(), c2.size()) << "no bond recorded twice (2 ranks)";

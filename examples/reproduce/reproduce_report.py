@@ -119,6 +119,14 @@ def series(st, q, varpi=None, chi=None):
     return sorted(out)
 
 
+# Where the measurements of what sets the factor ours/paper are (issue 7's attribution study).
+WHY_FACTOR = (" The factor is the same with brittle bonds, at both specimen sizes and after "
+              "calibration. What moves it (the bending term of Eq. 1: β̄ = 0 raises the ratio "
+              "by 87 %; platen friction 0.5: +11.5 %) and what does not (size, radius range, "
+              "carving, confining stress, damping) was measured in examples/genesis/STUDY.md; "
+              "summary in examples/reproduce/results/README.md.")
+
+
 def claims_table3(keys, st, paper, rows):
     out = []
     rel = [(k, val(st["ratio"].get(k)) / paper["ratio"][k]) for k in keys
@@ -127,9 +135,10 @@ def claims_table3(keys, st, paper, rows):
         worst = max(rel, key=lambda x: abs(x[1] - 1))
         within = sum(1 for _, r in rel if abs(r - 1) <= 0.15)
         out.append("- Each ratio within 15 %% of Table 3 (the issue's goal): %d of %d points; "
-                   "ours/paper ranges %.2f – %.2f (worst at χ = %g). %s"
+                   "ours/paper ranges %.2f – %.2f (worst at χ = %g). %s%s"
                    % (within, len(rel), min(r for _, r in rel), max(r for _, r in rel),
-                      worst[0][0], verdict(within == len(rel))))
+                      worst[0][0], verdict(within == len(rel)),
+                      "" if within == len(rel) else WHY_FACTOR))
     s = series(st, "ratio", varpi=10.0)
     if len(s) >= 3:
         best = max(s, key=lambda x: x[1])

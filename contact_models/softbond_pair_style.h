@@ -145,18 +145,13 @@ class SoftbondGranular
       *flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
   }
 
-  // A pair within the contact distance that does not touch: bond(), then the tangential
+  // A pair within the contact distance that does not touch, after bond(): the tangential
   // history model's surfacesClose.
-  template <int Index>
-  void close(const LoopPass &pass, int i, int j, double ri, double rj, const double delta[3],
-             double rsq, double *hist, int *flags, double *force_i, double *torque_i,
-             double *force_j, double *torque_j) {
-    bond<Index>(pass, i, j, ri, rj, delta, rsq, hist, flags, force_i, torque_i, force_j, torque_j);
-    if (kTangentialHistory) {
-      *flags &= ~LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
-      double *shear = hist + tangential_offset_;
-      shear[0] = shear[1] = shear[2] = 0.0;
-    }
+  void untouched(double *hist, int *flags) const {
+    if (!kTangentialHistory) return;
+    *flags &= ~LIGGGHTS::ContactModels::CONTACT_TANGENTIAL_MODEL;
+    double *shear = hist + tangential_offset_;
+    shear[0] = shear[1] = shear[2] = 0.0;
   }
 
   // The pass for kernel variant Index, the bond step inlined.
@@ -206,6 +201,8 @@ class SoftbondGranular
         if (!(rsq < close_factor * radsum * radsum)) continue;
         double *fj = j < nlocal ? f[j] : ghost_force;
         double *tj = j < nlocal ? torque[j] : ghost_torque;
+        double *pair_hist = &hist[dnum * jj];
+        bond<Index>(pass, i, j, ri, rj, delta, rsq, pair_hist, &flags[jj], f[i], torque[i], fj, tj);
         const bool touches = rsq < radsum * radsum;
         if (touches) std::copy(delta, delta + 3, d.delta);  // the contact models read d.delta
         if (touches && model().checkSurfaceIntersect(d)) {
@@ -214,15 +211,12 @@ class SoftbondGranular
           d.rsq = rsq;
           d.radsum = radsum;
           d.contact_flags = &flags[jj];
-          d.contact_history = &hist[dnum * jj];
+          d.contact_history = pair_hist;
           d.v_j = v[j];
           d.jtype = type[j];
-          bond<Index>(pass, i, j, ri, rj, delta, rsq, &hist[dnum * jj], &flags[jj], f[i], torque[i],
-                      fj, tj);
           touching(pg, i, j, rsq, f[i], torque[i], fj, tj);
         } else {
-          close<Index>(pass, i, j, ri, rj, delta, rsq, &hist[dnum * jj], &flags[jj], f[i],
-                       torque[i], fj, tj);
+          untouched(pair_hist, &flags[jj]);
         }
       }
     }

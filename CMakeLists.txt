@@ -87,7 +87,11 @@ set_target_properties(liggghts-softbond PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # -fno-math-errno: sqrt inline without the errno branch (no code here reads errno).
-target_compile_options(liggghts-softbond PRIVATE -fno-math-errno -Wall -Wno-unused-variable
+# -fopenmp-simd -fno-trapping-math: the lanes of the batched bond step (physics/bond_batch.h)
+# become SIMD lanes; its selects need the compiler to evaluate both sides, which it does only
+# when floating-point exception flags need not be kept (no code here reads them; values are
+# unchanged).
+target_compile_options(liggghts-softbond PRIVATE -fno-math-errno -fopenmp-simd -fno-trapping-math -Wall -Wno-unused-variable
                        -Wno-unused-but-set-variable -Wno-sign-compare -Wno-reorder)
 target_link_libraries(liggghts-softbond PRIVATE ${LIGGGHTS_LIBRARY} MPI::MPI_CXX ${VTK_LIBRARIES})
 

@@ -146,6 +146,9 @@ class BondGlue {
   // Fast path of the specialised pair loop (softbond_pair_style.h).
   bool loop_path_ready() const;
   int history_offset() const { return history_offset_; }
+  const PairParams &pair_params(int type1, int type2) const {
+    return pair_params_[type1 * ntypes1_ + type2];
+  }
   int variant() const { return variant_; }
   LoopPass loop_pass() const;
   // While set, the cohesion model skips contact() for touching pairs: the specialised pair loop

@@ -16,11 +16,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 
 #include "contact_models.h"
 #include "fix_insert_stream.h"  // must precede pair_gran_base.h
 #include "pair_gran_base.h"
+#include "softbond_bond_batcher.h"
 #include "softbond_private_access.h"
 
 namespace softbond {
@@ -137,8 +139,13 @@ class SoftbondGranular
   void bond(const LoopPass &pass, int i, int j, double ri, double rj, const double delta[3],
             double rsq, double *hist, int *flags, double *force_i, double *torque_i,
             double *force_j, double *torque_j) {
-    const double state = hist[glue().history_offset()];
-    if (state == kStateBonded)
+    double *bond = hist + glue().history_offset();
+    const double state = bond[0];
+    static_assert(offsetof(BondHistory, softened) == sizeof(double), "softened is slot 1");
+    if (state == kStateBonded && batched_variant<Index>() && !pass.census && bond[1] == 0.0)
+      batcher_.template add<Index>(glue(), pass, i, j, ri, rj, delta, rsq, bond, flags, force_i,
+                                   torque_i, force_j, torque_j);
+    else if (state == kStateBonded)
       glue().template loop_bonded<Index>(pass, i, j, ri, rj, delta, rsq, hist, flags, force_i,
                                          torque_i, force_j, torque_j);
     else if (state != kStateNone)
@@ -220,12 +227,14 @@ class SoftbondGranular
         }
       }
     }
+    batcher_.template flush<Index>(glue(), pass);  // before ghost_force goes out of scope
   }
 
   LAMMPS_NS::LAMMPS *lmp_;
   int tangential_offset_ = 0;
   LIGGGHTS::ContactModels::SurfacesIntersectData sidata_{};
   LIGGGHTS::ContactModels::ForceData i_forces_, j_forces_;
+  BondBatcher batcher_;
 };
 
 }  // namespace glue

@@ -1,0 +1,301 @@
+// The batched elastic step (physics/bond_batch.h) against the scalar bond_step() of
+// bond_law.h, lane by lane, on random loaded bonds. The pair frame is built here from its
+// definition (contact point halfway across the gap, rigid-body velocity of each particle at
+// that point), independently of the glue's frame code.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "physics/bond_batch.h"
+#include "physics/bond_law.h"
+
+namespace {
+
+using softbond::BondBatch;
+using softbond::kBatchLanes;
+
+// One random bond: two spheres near contact, moving and spinning, with a loaded history.
+struct Pair {
+  double x1[3], x2[3], r1, r2, v1[3], v2[3], w1[3], w2[3];
+  double modulus, inv_kappa, lambda, beta, chi, tan_phi;
+  softbond::BondHistory h;
+};
+
+constexpr double kDt_s = 1.0e-7;  // time step [s]
+
+double norm(const double a[3]) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+// A bond installed at a random orientation, then turned by a small random angle and loaded:
+// stretch up to 80 % of delta1 (or compression), shear force, moments well below failure.
+Pair random_pair(std::mt19937_64 &g, bool coulomb) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+  Pair p{};
+  p.r1 = 0.8e-3 + 0.5e-3 * pos(g);
+  p.r2 = 0.8e-3 + 0.5e-3 * pos(g);
+  p.modulus = 14e9 * (0.5 + pos(g));
+  p.inv_kappa = 1.0 / (1.0 + 2.0 * pos(g));
+  p.lambda = 0.5 + 0.5 * pos(g);
+  p.beta = pos(g);
+  p.chi = 10.0 * pos(g);
+  p.tan_phi = coulomb ? 0.5 * pos(g) : 0.0;
+  double n0[3] = {u(g), u(g), u(g)};
+  const double l0 = norm(n0);
+  for (double &c : n0) c /= l0;
+  const double d0 = (p.r1 + p.r2) * (1.0 + 0.005 * pos(g));
+  const softbond::BondConstants c =
+      softbond::bond_constants_prepared(p.lambda * std::min(p.r1, p.r2), p.r1 + p.r2, p.modulus,
+                                        p.inv_kappa, p.beta, p.chi, p.tan_phi);
+  const double sigma_c = 20e6 * (0.5 + pos(g)), tau_c = 40e6 * (0.5 + pos(g));
+  softbond::bond_install(p.h, d0, n0, sigma_c, tau_c);
+  const double delta1 = sigma_c * c.area_m2 / c.kn_N_per_m;
+  const double delta = delta1 * (0.8 * pos(g) - 0.4);
+  double n[3] = {n0[0] + 1e-4 * u(g), n0[1] + 1e-4 * u(g), n0[2] + 1e-4 * u(g)};
+  const double ln = norm(n);
+  for (int a = 0; a < 3; ++a) {
+    n[a] /= ln;
+    p.x1[a] = 1e-2 * u(g);
+    p.x2[a] = p.x1[a] + (d0 + delta) * n[a];
+  }
+  // History in the old plane: shear force and bending moment at up to 20 % of their strengths.
+  double s[3] = {u(g), u(g), u(g)}, m[3] = {u(g), u(g), u(g)};
+  softbond::project_out3(n0, s);
+  softbond::project_out3(n0, m);
+  const double f_shear = 0.2 * pos(g) * tau_c * c.area_m2 / std::max(norm(s), 1e-300);
+  const double m_bend =
+      0.05 * pos(g) * delta1 * c.bend_Nm_per_rad / (c.radius_m * std::max(norm(m), 1e-300));
+  for (int a = 0; a < 3; ++a) {
+    p.h.shear_force_N[a] = f_shear * s[a];
+    p.h.bend_moment_Nm[a] = m_bend * m[a];
+  }
+  p.h.twist_moment_Nm = 0.1 * u(g) * tau_c * c.polar_m4 / c.radius_m;
+  p.h.delta_max_m = std::max(0.0, delta1 * 0.5 * pos(g));
+  for (int a = 0; a < 3; ++a) {
+    p.v1[a] = 0.05 * u(g);
+    p.v2[a] = 0.05 * u(g);
+    p.w1[a] = 50.0 * u(g);
+    p.w2[a] = 50.0 * u(g);
+  }
+  return p;
+}
+
+// Kinematics of the step from the definitions (bond_law.h, BondKinematics).
+softbond::BondKinematics kinematics(const Pair &p) {
+  softbond::BondKinematics k{};
+  double d[3];
+  for (int a = 0; a < 3; ++a) d[a] = p.x2[a] - p.x1[a];
+  k.distance_m = norm(d);
+  for (int a = 0; a < 3; ++a) k.normal[a] = d[a] / k.distance_m;
+  const double gap = k.distance_m - p.r1 - p.r2;
+  double c1[3], c2[3];  // x_c - x1, x_c - x2
+  for (int a = 0; a < 3; ++a) {
+    c1[a] = (p.r1 + 0.5 * gap) * k.normal[a];
+    c2[a] = -(p.r2 + 0.5 * gap) * k.normal[a];
+  }
+  double w1c[3], w2c[3], dv[3];
+  softbond::cross3(p.w1, c1, w1c);
+  softbond::cross3(p.w2, c2, w2c);
+  for (int a = 0; a < 3; ++a) dv[a] = (p.v2[a] + w2c[a]) - (p.v1[a] + w1c[a]);
+  const double dvn = softbond::dot3(dv, k.normal);
+  double wsum = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    k.dshear_m[a] = (dv[a] - dvn * k.normal[a]) * kDt_s;
+    k.dtheta_rad[a] = (p.w2[a] - p.w1[a]) * kDt_s;
+    wsum += 0.5 * (p.w1[a] + p.w2[a]) * k.normal[a];
+  }
+  k.spin_rad = wsum * kDt_s;
+  return k;
+}
+
+void fill_lane(BondBatch &b, int l, const Pair &p) {
+  double rsq = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    b.d_m[a][l] = p.x2[a] - p.x1[a];
+    rsq += b.d_m[a][l] * b.d_m[a][l];
+    b.v1[a][l] = p.v1[a];
+    b.v2[a][l] = p.v2[a];
+    b.w1[a][l] = p.w1[a];
+    b.w2[a][l] = p.w2[a];
+    b.shear_force_N[a][l] = p.h.shear_force_N[a];
+    b.bend_moment_Nm[a][l] = p.h.bend_moment_Nm[a];
+    b.normal_old[a][l] = p.h.normal_old[a];
+  }
+  b.rsq_m2[l] = rsq;
+  b.r1_m[l] = p.r1;
+  b.r2_m[l] = p.r2;
+  b.modulus_Pa[l] = p.modulus;
+  b.inv_kappa[l] = p.inv_kappa;
+  b.lambda[l] = p.lambda;
+  b.beta[l] = p.beta;
+  b.chi[l] = p.chi;
+  b.tan_phi[l] = p.tan_phi;
+  b.ref_distance_m[l] = p.h.ref_distance_m;
+  b.delta_max_m[l] = p.h.delta_max_m;
+  b.twist_moment_Nm[l] = p.h.twist_moment_Nm;
+  b.sigma_c_Pa[l] = p.h.sigma_c_Pa;
+  b.tau_c_Pa[l] = p.h.tau_c_Pa;
+}
+
+// Largest |a - b| over a 3-vector, relative to |b| (or to scale_floor when |b| is smaller).
+double rel_diff3(const double a[3], const double b[3], double scale_floor) {
+  double d = 0.0;
+  for (int i = 0; i < 3; ++i) d = std::max(d, std::fabs(a[i] - b[i]));
+  return d / std::max(norm(b), scale_floor);
+}
+
+double lane3(const BondBatch::Lanes<double> (&v)[3], int l, int a) { return v[a][l]; }
+
+// Round-off bound: the two evaluations differ only in where the compiler fuses a multiply and
+// an add (a few ulps per operation, about 200 operations deep); 1e-11 relative is 5e4 ulps.
+constexpr double kRoundOff = 1e-11;
+
+template <bool Moments, bool Shear, bool Soft, bool Coulomb>
+void expect_lanes_match_scalar(unsigned seed) {
+  std::mt19937_64 g(seed);
+  int elastic_lanes = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Pair pairs[kBatchLanes];
+    BondBatch b{};
+    for (int l = 0; l < kBatchLanes; ++l) {
+      pairs[l] = random_pair(g, Coulomb);
+      fill_lane(b, l, pairs[l]);
+    }
+    softbond::bond_batch_elastic_step<Moments, Shear, Soft, Coulomb>(b, kDt_s);
+    for (int l = 0; l < kBatchLanes; ++l) {
+      const Pair &p = pairs[l];
+      softbond::BondHistory h = p.h;
+      const softbond::BondConstants c =
+          softbond::bond_constants_prepared(p.lambda * std::min(p.r1, p.r2), p.r1 + p.r2, p.modulus,
+                                            p.inv_kappa, p.beta, p.chi, p.tan_phi);
+      const softbond::BondForces f = softbond::bond_step<Moments, Shear, Soft, Coulomb>(
+          c, h, kinematics(p), softbond::Unloading::Secant);
+      ASSERT_EQ(f.broke, softbond::BondBreak::None) << "the generator makes elastic bonds";
+      ASSERT_EQ(b.elastic[l], 1) << "trial " << trial << " lane " << l;
+      ++elastic_lanes;
+      const double f2[3] = {lane3(b.force_on_2_N, l, 0), lane3(b.force_on_2_N, l, 1),
+                            lane3(b.force_on_2_N, l, 2)};
+      EXPECT_LT(rel_diff3(f2, f.force_on_2_N, 1e-300), kRoundOff);
+      const double fs[3] = {lane3(b.shear_force_N, l, 0), lane3(b.shear_force_N, l, 1),
+                            lane3(b.shear_force_N, l, 2)};
+      EXPECT_LT(rel_diff3(fs, h.shear_force_N, 1e-9), kRoundOff);
+      const double mb[3] = {lane3(b.bend_moment_Nm, l, 0), lane3(b.bend_moment_Nm, l, 1),
+                            lane3(b.bend_moment_Nm, l, 2)};
+      EXPECT_LT(rel_diff3(mb, h.bend_moment_Nm, 1e-12), kRoundOff);
+      const double no[3] = {lane3(b.normal_old, l, 0), lane3(b.normal_old, l, 1),
+                            lane3(b.normal_old, l, 2)};
+      EXPECT_LT(rel_diff3(no, h.normal_old, 1.0), kRoundOff);
+      EXPECT_NEAR(b.twist_moment_Nm[l], h.twist_moment_Nm,
+                  kRoundOff * (1e-12 + std::fabs(h.twist_moment_Nm)));
+      EXPECT_NEAR(b.delta_max_m[l], h.delta_max_m, kRoundOff * (1e-12 + h.delta_max_m));
+      // Torques: T2 = (x_c - x2) x F2 + M, T1 = (x_c - x1) x (-F2) - M, from the scalar forces.
+      const double dist = std::sqrt(b.rsq_m2[l]);
+      const double gap = dist - p.r1 - p.r2;
+      double n[3], c1[3], c2[3], t1[3], t2[3], f1[3];
+      for (int a = 0; a < 3; ++a) {
+        n[a] = b.d_m[a][l] / dist;
+        c1[a] = (p.r1 + 0.5 * gap) * n[a];
+        c2[a] = -(p.r2 + 0.5 * gap) * n[a];
+        f1[a] = -f.force_on_2_N[a];
+      }
+      softbond::cross3(c2, f.force_on_2_N, t2);
+      softbond::cross3(c1, f1, t1);
+      for (int a = 0; a < 3; ++a) {
+        t2[a] += f.moment_Nm[a];
+        t1[a] -= f.moment_Nm[a];
+      }
+      const double bt1[3] = {lane3(b.torque_1_Nm, l, 0), lane3(b.torque_1_Nm, l, 1),
+                             lane3(b.torque_1_Nm, l, 2)};
+      const double bt2[3] = {lane3(b.torque_2_Nm, l, 0), lane3(b.torque_2_Nm, l, 1),
+                             lane3(b.torque_2_Nm, l, 2)};
+      EXPECT_LT(rel_diff3(bt1, t1, 1e-12), kRoundOff);
+      EXPECT_LT(rel_diff3(bt2, t2, 1e-12), kRoundOff);
+    }
+  }
+  EXPECT_EQ(elastic_lanes, 50 * kBatchLanes);
+}
+
+TEST(BondBatch, ElasticLanesAgreeWithTheScalarBondStepInEveryVariant) {
+  expect_lanes_match_scalar<true, true, true, false>(1);
+  expect_lanes_match_scalar<true, true, true, true>(2);
+  expect_lanes_match_scalar<false, true, true, false>(3);
+  expect_lanes_match_scalar<false, false, false, false>(4);
+  expect_lanes_match_scalar<true, false, false, true>(5);
+}
+
+// Lane by lane: softening onset, Eq. 1 with bending, Eq. 2, a spin past the series' range and
+// an antiparallel normal are left to the scalar step, with the history as it was; the other
+// lanes of the same batch are still updated.
+TEST(BondBatch, LanesLeavingTheElasticCaseAreFlaggedAndKeepTheirHistory) {
+  std::mt19937_64 g(7);
+  Pair pairs[kBatchLanes];
+  BondBatch b{};
+  for (int l = 0; l < kBatchLanes; ++l) pairs[l] = random_pair(g, false);
+  auto stretch_to = [](Pair &p, double delta) {
+    const double d = p.h.ref_distance_m + delta;
+    double n[3];
+    for (int a = 0; a < 3; ++a) n[a] = p.x2[a] - p.x1[a];
+    const double ln = norm(n);
+    for (int a = 0; a < 3; ++a) p.x2[a] = p.x1[a] + d * n[a] / ln;
+  };
+  auto constants = [](const Pair &p) {
+    return softbond::bond_constants_prepared(p.lambda * std::min(p.r1, p.r2), p.r1 + p.r2,
+                                             p.modulus, p.inv_kappa, p.beta, p.chi, p.tan_phi);
+  };
+  auto delta1 = [&](const Pair &p) {
+    const softbond::BondConstants c = constants(p);
+    return p.h.sigma_c_Pa * c.area_m2 / c.kn_N_per_m;
+  };
+  stretch_to(pairs[0], 1.01 * delta1(pairs[0]));  // softening onset
+  {  // Eq. 1 through the bending term: beta Rbar |theta| = 2 delta_c
+    Pair &p = pairs[1];
+    p.beta = 1.0;
+    const softbond::BondConstants c = constants(p);
+    const double theta = 2.0 * (1.0 + p.chi) * delta1(p) / c.radius_m;
+    const double scale = theta * c.bend_Nm_per_rad / norm(p.h.bend_moment_Nm);
+    for (double &m : p.h.bend_moment_Nm) m *= scale;
+  }
+  {  // Eq. 2: |Fs| / A = 2 tau_c
+    Pair &p = pairs[2];
+    const double scale = 2.0 * p.h.tau_c_Pa * constants(p).area_m2 / norm(p.h.shear_force_N);
+    for (double &s : p.h.shear_force_N) s *= scale;
+  }
+  for (double &w : pairs[3].w1) w = 0.0;
+  {
+    double n[3];
+    for (int a = 0; a < 3; ++a) n[a] = pairs[3].x2[a] - pairs[3].x1[a];
+    const double ln = norm(n), spin = 2.5e-3 / kDt_s;  // phi = spin dt / 2 = 1.25e-3 rad
+    for (int a = 0; a < 3; ++a) pairs[3].w2[a] = 2.0 * spin * n[a] / ln;
+  }
+  {  // n_old exactly antiparallel to the current normal
+    Pair &p = pairs[4];
+    double n[3];
+    for (int a = 0; a < 3; ++a) n[a] = p.x2[a] - p.x1[a];
+    const double ln = norm(n);
+    for (int a = 0; a < 3; ++a) p.h.normal_old[a] = -n[a] / ln;
+  }
+  for (int l = 0; l < kBatchLanes; ++l) fill_lane(b, l, pairs[l]);
+  const BondBatch before = b;
+  softbond::bond_batch_elastic_step<true, true, true, false>(b, kDt_s);
+  for (int l = 0; l < 5; ++l) {
+    EXPECT_EQ(b.elastic[l], 0) << "lane " << l;
+    EXPECT_EQ(b.delta_max_m[l], before.delta_max_m[l]);
+    EXPECT_EQ(b.twist_moment_Nm[l], before.twist_moment_Nm[l]);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(b.shear_force_N[a][l], before.shear_force_N[a][l]);
+      EXPECT_EQ(b.bend_moment_Nm[a][l], before.bend_moment_Nm[a][l]);
+      EXPECT_EQ(b.normal_old[a][l], before.normal_old[a][l]);
+    }
+  }
+  // The scalar law confirms each flagged lane leaves the elastic case: softens or breaks.
+  for (int l = 0; l < 3; ++l) {
+    softbond::BondHistory h = pairs[l].h;
+    const softbond::BondForces f = softbond::bond_step<true, true, true, false>(
+        constants(pairs[l]), h, kinematics(pairs[l]), softbond::Unloading::Secant);
+    EXPECT_TRUE(f.broke != softbond::BondBreak::None || h.softened != 0.0) << "lane " << l;
+  }
+  for (int l = 5; l < kBatchLanes; ++l) EXPECT_EQ(b.elastic[l], 1) << "lane " << l;
+  EXPECT_NE(b.shear_force_N[0][5], before.shear_force_N[0][5]);
+}
+
+}  // namespace

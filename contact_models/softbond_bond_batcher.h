@@ -37,12 +37,14 @@ class BondBatcher {
   void add(BondGlue &g, const LoopPass &pass, int i, int j, double ri, double rj,
            const double delta[3], double rsq, double *bond, int *flags, double *fi, double *ti,
            double *fj, double *tj) {
+    constexpr bool moments = variant_bit(Index, 4), softening = variant_bit(Index, 2);
+    constexpr bool coulomb = variant_bit(Index, 1);
     const int l = n_;
-    Lane &lane = lanes_[l];
-    lane = {i,  j,  ri, rj, {delta[0], delta[1], delta[2]}, rsq, bond, flags,
-            fi, ti, fj, tj, pass.tag[i] < pass.tag[j]};
-    const int p1 = lane.i_is_1 ? i : j, p2 = lane.i_is_1 ? j : i;
-    const double sign = lane.i_is_1 ? -1.0 : 1.0;  // x2 - x1 = sign delta
+    const bool i_is_1 = pass.tag[i] < pass.tag[j];
+    const int p1 = i_is_1 ? i : j, p2 = i_is_1 ? j : i;
+    lanes_[l] = {
+        i, j, bond, flags, i_is_1 ? fi : fj, i_is_1 ? ti : tj, i_is_1 ? fj : fi, i_is_1 ? tj : ti};
+    const double sign = i_is_1 ? -1.0 : 1.0;  // x2 - x1 = sign delta
     const double *v1 = pass.v[p1], *v2 = pass.v[p2], *w1 = pass.omega[p1], *w2 = pass.omega[p2];
     const BondHistory &h = *reinterpret_cast<const BondHistory *>(bond);
     for (int a = 0; a < 3; ++a) {
@@ -52,22 +54,22 @@ class BondBatcher {
       b_.w1[a][l] = w1[a];
       b_.w2[a][l] = w2[a];
       b_.shear_force_N[a][l] = h.shear_force_N[a];
-      b_.bend_moment_Nm[a][l] = h.bend_moment_Nm[a];
+      if (moments) b_.bend_moment_Nm[a][l] = h.bend_moment_Nm[a];
       b_.normal_old[a][l] = h.normal_old[a];
     }
     b_.rsq_m2[l] = rsq;
-    b_.r1_m[l] = lane.i_is_1 ? ri : rj;
-    b_.r2_m[l] = lane.i_is_1 ? rj : ri;
+    b_.r1_m[l] = i_is_1 ? ri : rj;
+    b_.r2_m[l] = i_is_1 ? rj : ri;
     const PairParams &q = g.pair_params(pass.type[p1], pass.type[p2]);
     b_.modulus_Pa[l] = q.modulus_Pa;
     b_.inv_kappa[l] = q.inv_stiffness_ratio;
     b_.lambda[l] = q.radius_multiplier;
-    b_.beta[l] = q.beta;
-    b_.chi[l] = q.chi;
-    b_.tan_phi[l] = q.tan_phi;
+    if (moments) b_.beta[l] = q.beta;
+    if (softening) b_.chi[l] = q.chi;
+    if (coulomb) b_.tan_phi[l] = q.tan_phi;
     b_.ref_distance_m[l] = h.ref_distance_m;
     b_.delta_max_m[l] = h.delta_max_m;
-    b_.twist_moment_Nm[l] = h.twist_moment_Nm;
+    if (moments) b_.twist_moment_Nm[l] = h.twist_moment_Nm;
     b_.sigma_c_Pa[l] = h.sigma_c_Pa;
     b_.tau_c_Pa[l] = h.tau_c_Pa;
     *flags |= LIGGGHTS::ContactModels::CONTACT_COHESION_MODEL;
@@ -80,12 +82,10 @@ class BondBatcher {
     bond_batch_elastic_step<variant_bit(Index, 4), variant_bit(Index, 3), variant_bit(Index, 2),
                             variant_bit(Index, 1)>(b_, pass.dt_s);
     for (int l = 0; l < n_; ++l) {
-      const Lane &s = lanes_[l];
       if (b_.elastic[l])
-        store_lane(l, s);
+        store_lane<variant_bit(Index, 4)>(l, lanes_[l]);
       else
-        g.loop_bonded<Index>(pass, s.i, s.j, s.ri, s.rj, s.delta, s.rsq,
-                             s.bond - g.history_offset(), s.flags, s.fi, s.ti, s.fj, s.tj);
+        scalar_step<Index>(g, pass, lanes_[l]);
     }
     n_ = 0;
   }
@@ -93,29 +93,38 @@ class BondBatcher {
  private:
   struct Lane {
     int i, j;
-    double ri, rj, delta[3], rsq;
     double *bond;
     int *flags;
-    double *fi, *ti, *fj, *tj;
-    bool i_is_1;
+    double *f1, *t1, *f2, *t2;  // forces and torques of particles 1 and 2
   };
 
   // The updated history of lane l and its forces and torques on particles 1 and 2.
+  template <bool Moments>
   void store_lane(int l, const Lane &s) {
     BondHistory &h = *reinterpret_cast<BondHistory *>(s.bond);
     h.delta_max_m = b_.delta_max_m[l];
-    h.twist_moment_Nm = b_.twist_moment_Nm[l];
-    double *f1 = s.i_is_1 ? s.fi : s.fj, *t1 = s.i_is_1 ? s.ti : s.tj;
-    double *f2 = s.i_is_1 ? s.fj : s.fi, *t2 = s.i_is_1 ? s.tj : s.ti;
+    h.twist_moment_Nm = Moments ? b_.twist_moment_Nm[l] : 0.0;
     for (int a = 0; a < 3; ++a) {
       h.shear_force_N[a] = b_.shear_force_N[a][l];
-      h.bend_moment_Nm[a] = b_.bend_moment_Nm[a][l];
+      h.bend_moment_Nm[a] = Moments ? b_.bend_moment_Nm[a][l] : 0.0;
       h.normal_old[a] = b_.normal_old[a][l];
-      f2[a] += b_.force_on_2_N[a][l];
-      f1[a] -= b_.force_on_2_N[a][l];
-      t2[a] += b_.torque_2_Nm[a][l];
-      t1[a] += b_.torque_1_Nm[a][l];
+      s.f2[a] += b_.force_on_2_N[a][l];
+      s.f1[a] -= b_.force_on_2_N[a][l];
+      s.t2[a] += b_.torque_2_Nm[a][l];
+      s.t1[a] += b_.torque_1_Nm[a][l];
     }
+  }
+
+  // BondGlue::loop_bonded on a lane, with delta and rsq recomputed as the pair loop does.
+  template <int Index>
+  void scalar_step(BondGlue &g, const LoopPass &pass, const Lane &s) {
+    const double *xi = pass.x[s.i], *xj = pass.x[s.j];
+    const double delta[3] = {xi[0] - xj[0], xi[1] - xj[1], xi[2] - xj[2]};
+    const double rsq = delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2];
+    const bool i_is_1 = pass.tag[s.i] < pass.tag[s.j];
+    g.loop_bonded<Index>(pass, s.i, s.j, pass.radius[s.i], pass.radius[s.j], delta, rsq,
+                         s.bond - g.history_offset(), s.flags, i_is_1 ? s.f1 : s.f2,
+                         i_is_1 ? s.t1 : s.t2, i_is_1 ? s.f2 : s.f1, i_is_1 ? s.t2 : s.t1);
   }
 
   BondBatch b_{};

@@ -86,6 +86,8 @@ struct PairFrame {
 // What the specialised pair loop's bonded pairs read, fetched once per pass instead of once
 // per pair (loop_pass()).
 struct LoopPass {
+  double **x;
+  const double *radius;
   const int *tag;
   const int *type;
   double **v;

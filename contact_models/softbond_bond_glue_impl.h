@@ -484,7 +484,9 @@ inline bool BondGlue::loop_path_ready() const {
 inline LoopPass BondGlue::loop_pass() const {
   const LAMMPS_NS::Atom *atom = lmp_->atom;
   const SoftbondRuntime &rt = *rt_;
-  return {atom->tag,
+  return {atom->x,
+          atom->radius,
+          atom->tag,
           atom->type,
           atom->v,
           atom->omega,

@@ -161,10 +161,12 @@ inline void bond_batch_elastic_step(BondBatch &b, double dt_s) {
     const double theta = kb > 0.0 ? theta_any : 0.0;
     const double chi = Softening ? b.chi[l] : 0.0;
     const double delta_c = f_max * (1.0 + chi) / kn;  // Eq. 3
-    const bool tensile = delta_n + b.beta[l] * rbar * std::fabs(theta) >= delta_c;
+    const double bend_stretch = Moments ? b.beta[l] * rbar * std::fabs(theta) : 0.0;
+    const bool tensile = delta_n + bend_stretch >= delta_c;
     bool shear = false;
     if (ShearFailure) {
-      const double tau = std::sqrt(dot(fs, fs)) / area + b.beta[l] * std::fabs(mt) * rbar / polar;
+      const double twist_Pa = Moments ? b.beta[l] * std::fabs(mt) * rbar / polar : 0.0;
+      const double tau = std::sqrt(dot(fs, fs)) / area + twist_Pa;
       const double sigma = force_n / area < b.sigma_c_Pa[l] ? force_n / area : b.sigma_c_Pa[l];
       const double coulomb_Pa = b.tau_c_Pa[l] - sigma * b.tan_phi[l];
       const double strength = Coulomb & (b.tan_phi[l] != 0.0) ? coulomb_Pa : b.tau_c_Pa[l];

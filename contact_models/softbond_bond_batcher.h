@@ -14,12 +14,6 @@
 namespace softbond {
 namespace glue {
 
-// Kernel variants the batch computes: every one with the exact (quaternion) rotation.
-template <int Index>
-constexpr bool batched_variant() {
-  return variant_update<Index>() == FrameUpdate::Exact;
-}
-
 class BondBatcher {
  public:
   BondBatcher() {
@@ -80,7 +74,7 @@ class BondBatcher {
   void flush(BondGlue &g, const LoopPass &pass) {
     if (n_ == 0) return;
     bond_batch_elastic_step<variant_bit(Index, 4), variant_bit(Index, 3), variant_bit(Index, 2),
-                            variant_bit(Index, 1)>(b_, pass.dt_s);
+                            variant_bit(Index, 1), variant_update<Index>()>(b_, pass.dt_s);
     for (int l = 0; l < n_; ++l) {
       if (b_.elastic[l])
         store_lane<variant_bit(Index, 4)>(l, lanes_[l]);

@@ -1,19 +1,21 @@
 // The elastic step of kBatchLanes intact, unsoftened bonds at once, in structure-of-arrays form
 // so that the compiler computes the lanes in SIMD registers (issue 12). It is bond_step() of
 // bond_law.h restricted to the case that dominates every run: the bond stays on the elastic
-// branch (Ma & Huang Fig. 1, delta_n <= delta1), meets neither Eq. 1 nor Eq. 2, and turns by
-// less than the small-angle series' range. A lane outside that case is flagged (elastic = 0)
-// and its history is left as it was, for the caller to run the scalar bond_step() on it; so
-// softening, breaks and their records have one implementation only. Every formula is the one
-// of the scalar law, in its order of operations (bond_section.h, frame_rotation.h,
-// normal_softening.h, bond_shear.h, bond_moments.h, bond_failure.h); a lane therefore agrees
-// with bond_step() up to floating-point contraction (test_bond_batch.cpp).
+// branch (Ma & Huang Fig. 1, delta_n <= delta1), meets neither Eq. 1 nor Eq. 2, and, with the
+// exact rotation, turns by less than the small-angle series' range and not by 180 degrees. A lane
+// outside that case is flagged (elastic = 0) and its history is left as it was, for the caller to
+// run the scalar bond_step() on it; so softening, breaks and their records have one implementation
+// only. Every formula is the one of the scalar law, in its order of operations (bond_section.h,
+// frame_rotation.h, frame_projection.h, normal_softening.h, bond_shear.h, bond_moments.h,
+// bond_failure.h); a lane therefore agrees with bond_step() up to floating-point contraction
+// (test_bond_batch.cpp).
 //
 // Frame: particle 1 = lower atom ID, n = (x2 - x1)/|x2 - x1|, forces and moments on 2 (bond_law.h).
 #pragma once
 
 #include <cmath>
 
+#include "bond_law.h"
 #include "math_util.h"
 
 namespace softbond {
@@ -91,12 +93,24 @@ inline Vec rotate(const Vec &v, const Vec &u, double w, double k, const Vec &n) 
   return {rx - vn * n.x, ry - vn * n.y, rz - vn * n.z};
 }
 
+// apply_plane_projection of frame_projection.h ('rotation project'); m = phi (n_old + n)/2.
+inline Vec project(const Vec &v, const Vec &m, const Vec &n) {
+  const double old2 = dot(v, v);
+  const Vec s = {v.x + (m.y * v.z - m.z * v.y), v.y + (m.z * v.x - m.x * v.z),
+                 v.z + (m.x * v.y - m.y * v.x)};
+  const Vec p = axpy(-dot(s, n), n, s);
+  const double new2 = dot(p, p);
+  const double rescale = std::sqrt(old2 / new2);  // no branch: the lanes run together
+  return scale(new2 > 0.0 ? rescale : 0.0, p);
+}
+
 }  // namespace batch_detail
 
 // The elastic bond_step<Moments, ShearFailure, Softening, Coulomb, FrameUpdate::Exact>() of
 // every lane, with the pair frame (BondGlue::frame_geometry, frame_motion) and the section
 // (bond_constants_prepared) computed here too. dt_s: time step [s].
-template <bool Moments, bool ShearFailure, bool Softening, bool Coulomb>
+template <bool Moments, bool ShearFailure, bool Softening, bool Coulomb,
+          FrameUpdate Update = FrameUpdate::Exact>
 inline void bond_batch_elastic_step(BondBatch &b, double dt_s) {
   using namespace batch_detail;
 #pragma omp simd
@@ -139,7 +153,12 @@ inline void bond_batch_elastic_step(BondBatch &b, double dt_s) {
     const double qw = ch * tw - dot(su, tu);
     const Vec qu = {ch * tu.x + tw * su.x + sxt.x, ch * tu.y + tw * su.y + sxt.y,
                     ch * tu.z + tw * su.z + sxt.z};
-    const bool rotation_ok = (c > -1.0 + 1e-12) & (std::fabs(phi) < 1e-3);
+    const bool rotation_ok =
+        Update == FrameUpdate::Project || ((c > -1.0 + 1e-12) & (std::fabs(phi) < 1e-3));
+    const Vec phi_mean = scale(phi, {n_old.x + n.x, n_old.y + n.y, n_old.z + n.z});
+    const auto turn = [&](const Vec &v) {
+      return Update == FrameUpdate::Exact ? rotate(v, qu, qw, k_rot, n) : project(v, phi_mean, n);
+    };
     // Normal component on the elastic branch (Ma & Huang Fig. 1): F = k_l delta_n.
     const double delta_n = dist - b.ref_distance_m[l];
     const double f_max = b.sigma_c_Pa[l] * area;
@@ -148,13 +167,12 @@ inline void bond_batch_elastic_step(BondBatch &b, double dt_s) {
     const double dmax = b.delta_max_m[l];
     const double delta_max = (delta_n >= 0.0) & (delta_n >= dmax) ? delta_n : dmax;
     // Shear, twisting and bending springs on the rotated history.
-    const Vec fs =
-        in_plane_spring(rotate(load(b.shear_force_N, l), qu, qw, k_rot, n), ks, dshear, n);
+    const Vec fs = in_plane_spring(turn(load(b.shear_force_N, l)), ks, dshear, n);
     Vec mb = {0.0, 0.0, 0.0};
     double mt = 0.0;
     if (Moments) {
       mt = b.twist_moment_Nm[l] - kt * dot(dtheta, n);
-      mb = in_plane_spring(rotate(load(b.bend_moment_Nm, l), qu, qw, k_rot, n), kb, dtheta, n);
+      mb = in_plane_spring(turn(load(b.bend_moment_Nm, l)), kb, dtheta, n);
     }
     // Eq. 1 and Eq. 2 must both stay unmet.
     const double theta_any = std::sqrt(dot(mb, mb)) / kb;  // no branch: the lanes run together

@@ -146,11 +146,14 @@ double rel_diff3(const double a[3], const double b[3], double scale_floor) {
 
 double lane3(const BondBatch::Lanes<double> (&v)[3], int l, int a) { return v[a][l]; }
 
-// Round-off bound: the two evaluations differ only in where the compiler fuses a multiply and
-// an add (a few ulps per operation, about 200 operations deep); 1e-11 relative is 5e4 ulps.
+// Round-off bound. The two evaluations differ where the compiler fuses a multiply and an add,
+// and the test's kinematics take the distance from positions, the batch from |x2 - x1|^2; both
+// reach the forces through delta_n = d - d0, where one ulp of d (4e-19 m at d = 2 mm) is
+// 2e-12 of a stretch of 2e-7 m. Measured: the largest difference lies between 3e-12 and 1e-11.
 constexpr double kRoundOff = 1e-11;
 
-template <bool Moments, bool Shear, bool Soft, bool Coulomb>
+template <bool Moments, bool Shear, bool Soft, bool Coulomb,
+          softbond::FrameUpdate Update = softbond::FrameUpdate::Exact>
 void expect_lanes_match_scalar(unsigned seed) {
   std::mt19937_64 g(seed);
   int elastic_lanes = 0;
@@ -161,14 +164,14 @@ void expect_lanes_match_scalar(unsigned seed) {
       pairs[l] = random_pair(g, Coulomb);
       fill_lane(b, l, pairs[l]);
     }
-    softbond::bond_batch_elastic_step<Moments, Shear, Soft, Coulomb>(b, kDt_s);
+    softbond::bond_batch_elastic_step<Moments, Shear, Soft, Coulomb, Update>(b, kDt_s);
     for (int l = 0; l < kBatchLanes; ++l) {
       const Pair &p = pairs[l];
       softbond::BondHistory h = p.h;
       const softbond::BondConstants c =
           softbond::bond_constants_prepared(p.lambda * std::min(p.r1, p.r2), p.r1 + p.r2, p.modulus,
                                             p.inv_kappa, p.beta, p.chi, p.tan_phi);
-      const softbond::BondForces f = softbond::bond_step<Moments, Shear, Soft, Coulomb>(
+      const softbond::BondForces f = softbond::bond_step<Moments, Shear, Soft, Coulomb, Update>(
           c, h, kinematics(p), softbond::Unloading::Secant);
       ASSERT_EQ(f.broke, softbond::BondBreak::None) << "the generator makes elastic bonds";
       ASSERT_EQ(b.elastic[l], 1) << "trial " << trial << " lane " << l;
@@ -221,6 +224,8 @@ TEST(BondBatch, ElasticLanesAgreeWithTheScalarBondStepInEveryVariant) {
   expect_lanes_match_scalar<false, true, true, false>(3);
   expect_lanes_match_scalar<false, false, false, false>(4);
   expect_lanes_match_scalar<true, false, false, true>(5);
+  expect_lanes_match_scalar<true, true, true, false, softbond::FrameUpdate::Project>(6);
+  expect_lanes_match_scalar<false, false, false, false, softbond::FrameUpdate::Project>(7);
 }
 
 // Lane by lane: softening onset, Eq. 1 with bending, Eq. 2, a spin past the series' range and

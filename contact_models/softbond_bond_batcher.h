@@ -3,8 +3,9 @@
 // copies its kinematics, constants and history into a lane; flush() runs the batch, writes the
 // history of the lanes that stayed elastic back and adds their forces, and hands every other
 // lane (softening, a break, a large turn) to the scalar BondGlue::loop_bonded, whose history
-// the batch left untouched. Forces reach the atoms when the batch is flushed, so the pair loop
-// flushes before it returns.
+// the batch left untouched. The bond count of the pass (fix softbond/cracks asks for it every
+// step) includes the elastic lanes; a pass that collects bonds for output does not batch. Forces
+// reach the atoms when the batch is flushed, so the pair loop flushes before it returns.
 #ifndef SOFTBOND_BOND_BATCHER_H
 #define SOFTBOND_BOND_BATCHER_H
 
@@ -36,8 +37,15 @@ class BondBatcher {
     const int l = n_;
     const bool i_is_1 = pass.tag[i] < pass.tag[j];
     const int p1 = i_is_1 ? i : j, p2 = i_is_1 ? j : i;
-    lanes_[l] = {
-        i, j, bond, flags, i_is_1 ? fi : fj, i_is_1 ? ti : tj, i_is_1 ? fj : fi, i_is_1 ? tj : ti};
+    lanes_[l] = {i,
+                 j,
+                 bond,
+                 flags,
+                 i_is_1 ? fi : fj,
+                 i_is_1 ? ti : tj,
+                 i_is_1 ? fj : fi,
+                 i_is_1 ? tj : ti,
+                 i_is_1 || j < pass.nlocal};
     const double sign = i_is_1 ? -1.0 : 1.0;  // x2 - x1 = sign delta
     const double *v1 = pass.v[p1], *v2 = pass.v[p2], *w1 = pass.omega[p1], *w2 = pass.omega[p2];
     const BondHistory &h = *reinterpret_cast<const BondHistory *>(bond);
@@ -75,12 +83,16 @@ class BondBatcher {
     if (n_ == 0) return;
     bond_batch_elastic_step<variant_bit(Index, 4), variant_bit(Index, 3), variant_bit(Index, 2),
                             variant_bit(Index, 1), variant_update<Index>()>(b_, pass.dt_s);
+    int64_t counted = 0;  // intact bonds this rank books (BondGlue::after_loop_step)
     for (int l = 0; l < n_; ++l) {
-      if (b_.elastic[l])
+      if (b_.elastic[l]) {
         store_lane<variant_bit(Index, 4)>(l, lanes_[l]);
-      else
+        counted += lanes_[l].owned;
+      } else {
         scalar_step<Index>(g, pass, lanes_[l]);
+      }
     }
+    if (pass.census) SoftbondRuntime::instance().bonds_intact += counted;  // none softening
     n_ = 0;
   }
 
@@ -90,6 +102,7 @@ class BondBatcher {
     double *bond;
     int *flags;
     double *f1, *t1, *f2, *t2;  // forces and torques of particles 1 and 2
+    bool owned;                 // this rank counts the bond (BondGlue::owns_pair)
   };
 
   // The updated history of lane l and its forces and torques on particles 1 and 2.

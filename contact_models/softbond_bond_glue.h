@@ -94,7 +94,8 @@ struct LoopPass {
   double **omega;
   int nlocal;
   double dt_s;
-  bool census;  // count or collect intact bonds (SoftbondRuntime)
+  bool census;         // count or collect intact bonds (SoftbondRuntime)
+  bool collect_bonds;  // collect intact bonds (SoftbondRuntime)
 };
 
 using BondKernel = BondForces (*)(const BondConstants &, BondHistory &, const BondKinematics &,

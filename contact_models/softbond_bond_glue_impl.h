@@ -484,15 +484,10 @@ inline bool BondGlue::loop_path_ready() const {
 inline LoopPass BondGlue::loop_pass() const {
   const LAMMPS_NS::Atom *atom = lmp_->atom;
   const SoftbondRuntime &rt = *rt_;
-  return {atom->x,
-          atom->radius,
-          atom->tag,
-          atom->type,
-          atom->v,
-          atom->omega,
-          atom->nlocal,
-          lmp_->update->dt,
-          rt.count_bonds || rt.collect_bonds};
+  return {atom->x,         atom->radius,     atom->tag,
+          atom->type,      atom->v,          atom->omega,
+          atom->nlocal,    lmp_->update->dt, rt.count_bonds || rt.collect_bonds,
+          rt.collect_bonds};
 }
 
 // contact() for a bonded pair (kinematics updated; the point-contact stiffnesses enter only the

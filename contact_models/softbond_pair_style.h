@@ -3,8 +3,8 @@
 // (pair_gran_base.h) fills a SurfacesCloseData and two ForceData for every neighbour pair and
 // dispatches through every sub-model. This loop computes the bond of every bonded pair itself,
 // touching or not, adding its forces straight to f and torque: intact unsoftened bonds 8 at a
-// time in SIMD lanes (softbond_bond_batcher.h), every other bond, and every bond of a census
-// pass, with the scalar kernel inlined. For the
+// time in SIMD lanes (softbond_bond_batcher.h), every other bond, and every bond of a pass
+// that collects bonds for output, with the scalar kernel inlined. For the
 // pairs that do not touch, the rest is setting or clearing contact flags and zeroing the
 // tangential history. Touching pairs then go through the contact models as in the generic loop,
 // with the cohesion model's own bond step switched off for the pass. Whenever a pass
@@ -144,7 +144,7 @@ class SoftbondGranular
     double *bond = hist + glue().history_offset();
     const double state = bond[0];
     static_assert(offsetof(BondHistory, softened) == sizeof(double), "softened is slot 1");
-    if (state == kStateBonded && !pass.census && bond[1] == 0.0)
+    if (state == kStateBonded && !pass.collect_bonds && bond[1] == 0.0)
       batcher_.template add<Index>(glue(), pass, i, j, ri, rj, delta, rsq, bond, flags, force_i,
                                    torque_i, force_j, torque_j);
     else if (state == kStateBonded)

@@ -37,15 +37,8 @@ class BondBatcher {
     const int l = n_;
     const bool i_is_1 = pass.tag[i] < pass.tag[j];
     const int p1 = i_is_1 ? i : j, p2 = i_is_1 ? j : i;
-    lanes_[l] = {i,
-                 j,
-                 bond,
-                 flags,
-                 i_is_1 ? fi : fj,
-                 i_is_1 ? ti : tj,
-                 i_is_1 ? fj : fi,
-                 i_is_1 ? tj : ti,
-                 i_is_1 || j < pass.nlocal};
+    lanes_[l] = {
+        i, j, bond, flags, i_is_1 ? fi : fj, i_is_1 ? ti : tj, i_is_1 ? fj : fi, i_is_1 ? tj : ti};
     const double sign = i_is_1 ? -1.0 : 1.0;  // x2 - x1 = sign delta
     const double *v1 = pass.v[p1], *v2 = pass.v[p2], *w1 = pass.omega[p1], *w2 = pass.omega[p2];
     const BondHistory &h = *reinterpret_cast<const BondHistory *>(bond);
@@ -83,16 +76,13 @@ class BondBatcher {
     if (n_ == 0) return;
     bond_batch_elastic_step<variant_bit(Index, 4), variant_bit(Index, 3), variant_bit(Index, 2),
                             variant_bit(Index, 1), variant_update<Index>()>(b_, pass.dt_s);
-    int64_t counted = 0;  // intact bonds this rank books (BondGlue::after_loop_step)
     for (int l = 0; l < n_; ++l) {
-      if (b_.elastic[l]) {
+      if (b_.elastic[l])
         store_lane<variant_bit(Index, 4)>(l, lanes_[l]);
-        counted += lanes_[l].owned;
-      } else {
+      else
         scalar_step<Index>(g, pass, lanes_[l]);
-      }
     }
-    if (pass.census) SoftbondRuntime::instance().bonds_intact += counted;  // none softening
+    if (pass.census) count_elastic(pass);
     n_ = 0;
   }
 
@@ -102,8 +92,18 @@ class BondBatcher {
     double *bond;
     int *flags;
     double *f1, *t1, *f2, *t2;  // forces and torques of particles 1 and 2
-    bool owned;                 // this rank counts the bond (BondGlue::owns_pair)
   };
+
+  // The elastic lanes in the bond count (none of them softening), on the rank that books
+  // them (BondGlue::after_loop_step): j local, or i the lower ID.
+  void count_elastic(const LoopPass &pass) const {
+    int64_t counted = 0;
+    for (int l = 0; l < n_; ++l) {
+      const Lane &s = lanes_[l];
+      counted += b_.elastic[l] && (s.j < pass.nlocal || pass.tag[s.i] < pass.tag[s.j]);
+    }
+    SoftbondRuntime::instance().bonds_intact += counted;
+  }
 
   // The updated history of lane l and its forces and torques on particles 1 and 2.
   template <bool Moments>

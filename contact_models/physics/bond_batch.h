@@ -8,7 +8,10 @@
 // only. Every formula is the one of the scalar law, in its order of operations (bond_section.h,
 // frame_rotation.h, frame_projection.h, normal_softening.h, bond_shear.h, bond_moments.h,
 // bond_failure.h); a lane therefore agrees with bond_step() up to floating-point contraction
-// (test_bond_batch.cpp).
+// (test_bond_batch.cpp). That holds for the decision too: the tests above use this step's
+// roundings, so a bond within a few ulps of delta1, delta_c or its shear strength can soften or
+// break one step later or earlier than in the scalar step, as with any change of summation
+// order.
 //
 // Frame: particle 1 = lower atom ID, n = (x2 - x1)/|x2 - x1|, forces and moments on 2 (bond_law.h).
 #pragma once

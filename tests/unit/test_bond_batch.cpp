@@ -223,7 +223,7 @@ TEST(BondBatch, ElasticLanesAgreeWithTheScalarBondStepInEveryVariant) {
   expect_lanes_match_scalar<true, true, true, true>(2);
   expect_lanes_match_scalar<false, true, true, false>(3);
   expect_lanes_match_scalar<false, false, false, false>(4);
-  expect_lanes_match_scalar<true, false, false, true>(5);
+  expect_lanes_match_scalar<true, true, false, true>(5);
   expect_lanes_match_scalar<true, true, true, false, softbond::FrameUpdate::Project>(6);
   expect_lanes_match_scalar<false, false, false, false, softbond::FrameUpdate::Project>(7);
 }
@@ -301,6 +301,66 @@ TEST(BondBatch, LanesLeavingTheElasticCaseAreFlaggedAndKeepTheirHistory) {
   }
   for (int l = 5; l < kBatchLanes; ++l) EXPECT_EQ(b.elastic[l], 1) << "lane " << l;
   EXPECT_NE(b.shear_force_N[0][5], before.shear_force_N[0][5]);
+}
+
+// The limits of the other variants: a brittle bond (softening off) past delta1 = delta_c, the
+// Coulomb strength tau_c - sigma tan(phi) reached in tension below tau_c, and with the
+// projected rotation a shear break. Each flagged lane keeps its history, and the scalar law
+// confirms the break.
+TEST(BondBatch, BrittleCoulombAndProjectedLanesPastTheirLimitsAreFlagged) {
+  std::mt19937_64 g(11);
+  Pair pairs[kBatchLanes];
+  for (int l = 0; l < kBatchLanes; ++l) pairs[l] = random_pair(g, true);
+  auto constants = [](const Pair &p) {
+    return softbond::bond_constants_prepared(p.lambda * std::min(p.r1, p.r2), p.r1 + p.r2,
+                                             p.modulus, p.inv_kappa, p.beta, p.chi, p.tan_phi);
+  };
+  auto stretch_to = [&](Pair &p, double fraction_of_delta1) {
+    const softbond::BondConstants c = constants(p);
+    const double d =
+        p.h.ref_distance_m + fraction_of_delta1 * p.h.sigma_c_Pa * c.area_m2 / c.kn_N_per_m;
+    double n[3];
+    for (int a = 0; a < 3; ++a) n[a] = p.x2[a] - p.x1[a];
+    const double ln = norm(n);
+    for (int a = 0; a < 3; ++a) p.x2[a] = p.x1[a] + d * n[a] / ln;
+  };
+  auto set_shear_stress = [&](Pair &p, double tau_Pa) {  // |Fs| / A = tau, no twist
+    const double scale = tau_Pa * constants(p).area_m2 / norm(p.h.shear_force_N);
+    for (double &s : p.h.shear_force_N) s *= scale;
+    p.h.twist_moment_Nm = 0.0;
+  };
+  stretch_to(pairs[0], 1.01);  // lane 0: brittle, past F_max
+  stretch_to(pairs[1], 0.9);   // lane 1: sigma = 0.9 sigma_c lowers the strength
+  pairs[1].tan_phi = 0.5;
+  set_shear_stress(pairs[1], pairs[1].h.tau_c_Pa - 0.2 * pairs[1].h.sigma_c_Pa);
+  // lane 1 alone is above its Coulomb strength tau_c - 0.45 sigma_c, below tau_c
+  BondBatch b{};
+  for (int l = 0; l < kBatchLanes; ++l) fill_lane(b, l, pairs[l]);
+  const BondBatch before = b;
+  softbond::bond_batch_elastic_step<true, true, false, true>(b, kDt_s);
+  for (int l = 0; l < 2; ++l) {
+    EXPECT_EQ(b.elastic[l], 0) << "lane " << l;
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(b.shear_force_N[a][l], before.shear_force_N[a][l]);
+    softbond::BondHistory h = pairs[l].h;
+    const softbond::BondForces f = softbond::bond_step<true, true, false, true>(
+        constants(pairs[l]), h, kinematics(pairs[l]), softbond::Unloading::Secant);
+    EXPECT_EQ(f.broke, l == 0 ? softbond::BondBreak::Tensile : softbond::BondBreak::Shear);
+  }
+  for (int l = 2; l < kBatchLanes; ++l) EXPECT_EQ(b.elastic[l], 1) << "lane " << l;
+
+  // Projected rotation: a shear break at |Fs| / A = 1.5 tau_c.
+  Pair p = random_pair(g, false);
+  set_shear_stress(p, 1.5 * p.h.tau_c_Pa);
+  BondBatch bp{};
+  for (int l = 0; l < kBatchLanes; ++l) fill_lane(bp, l, l == 0 ? p : pairs[l]);
+  softbond::bond_batch_elastic_step<true, true, true, false, softbond::FrameUpdate::Project>(bp,
+                                                                                             kDt_s);
+  EXPECT_EQ(bp.elastic[0], 0);
+  softbond::BondHistory h = p.h;
+  EXPECT_EQ((softbond::bond_step<true, true, true, false, softbond::FrameUpdate::Project>(
+                 constants(p), h, kinematics(p), softbond::Unloading::Secant)
+                 .broke),
+            softbond::BondBreak::Shear);
 }
 
 }  // namespace

@@ -8,10 +8,13 @@
 // only. Every formula is the one of the scalar law, in its order of operations (bond_section.h,
 // frame_rotation.h, frame_projection.h, normal_softening.h, bond_shear.h, bond_moments.h,
 // bond_failure.h); a lane therefore agrees with bond_step() up to floating-point contraction
-// (test_bond_batch.cpp). That holds for the decision too: the tests above use this step's
-// roundings, so a bond within a few ulps of delta1, delta_c or its shear strength can soften or
-// break one step later or earlier than in the scalar step, as with any change of summation
-// order.
+// (test_bond_batch.cpp). The section (bond_section.h) and the failure tests (bond_failure.h,
+// normal_softening.h) are the scalar functions themselves. The vector operations (rotation,
+// projection, springs) are restated below on three scalars: GCC 12 does not vectorize the lane
+// loop when it passes local double[3] arrays to the scalar functions ("no vectype"). That holds for
+// the decision too: the tests above use this step's roundings, so a bond within a few ulps of
+// delta1, delta_c or its shear strength can soften or break one step later or earlier than in the
+// scalar step, as with any change of summation order.
 //
 // Frame: particle 1 = lower atom ID, n = (x2 - x1)/|x2 - x1|, forces and moments on 2 (bond_law.h).
 #pragma once
@@ -134,15 +137,14 @@ inline void bond_batch_elastic_step(BondBatch &b, double dt_s) {
     const Vec dtheta = {(w2.x - w1.x) * dt_s, (w2.y - w1.y) * dt_s, (w2.z - w1.z) * dt_s};
     const Vec wsum = {w1.x + w2.x, w1.y + w2.y, w1.z + w2.z};
     const double spin = 0.5 * dot(wsum, n) * dt_s;
-    // Section and stiffnesses: Rbar = lambda min(R1, R2), L = R1 + R2.
-    const double rbar = b.lambda[l] * (r2 < r1 ? r2 : r1);
-    const double area = kPi * rbar * rbar;
-    const double inertia = 0.25 * area * rbar * rbar;
-    const double polar = 2.0 * inertia;
-    const double knbar = b.modulus_Pa[l] / (r1 + r2);
-    const double ksbar = knbar * b.inv_kappa[l];
-    const double kn = knbar * area, ks = ksbar * area;
-    const double kb = knbar * inertia, kt = ksbar * polar;
+    // Section and stiffnesses (bond_section.h). BondBatcher::add gathers beta, chi and tan(phi)
+    // only for the variants that use them; otherwise beta multiplies zeros (theta, Mt), and
+    // chi and tan(phi) are not read.
+    const BondConstants k = bond_constants_prepared(b.lambda[l] * (r2 < r1 ? r2 : r1), r1 + r2,
+                                                    b.modulus_Pa[l], b.inv_kappa[l], b.beta[l],
+                                                    Softening ? b.chi[l] : 0.0, b.tan_phi[l]);
+    const double area = k.area_m2, kn = k.kn_N_per_m, ks = k.ks_N_per_m;
+    const double kb = k.bend_Nm_per_rad, kt = k.twist_Nm_per_rad;
     // Objective rotation: q = q_spin q_tilt, q_tilt = (1 + c, n_old x n) unnormalised.
     const Vec n_old = load(b.normal_old, l);
     const double c = dot(n_old, n);
@@ -165,7 +167,7 @@ inline void bond_batch_elastic_step(BondBatch &b, double dt_s) {
     // Normal component on the elastic branch (Ma & Huang Fig. 1): F = k_l delta_n.
     const double delta_n = dist - b.ref_distance_m[l];
     const double f_max = b.sigma_c_Pa[l] * area;
-    const bool on_elastic_branch = (kn > 0.0) & (delta_n <= f_max / kn);  // delta1 = F_max/k_l
+    const bool on_elastic_branch = (kn > 0.0) & (delta_n <= softening_peak_stretch_m(f_max, kn));
     const double force_n = kn * delta_n;
     const double dmax = b.delta_max_m[l];
     const double delta_max = (delta_n >= 0.0) & (delta_n >= dmax) ? delta_n : dmax;
@@ -180,17 +182,15 @@ inline void bond_batch_elastic_step(BondBatch &b, double dt_s) {
     // Eq. 1 and Eq. 2 must both stay unmet.
     const double theta_any = std::sqrt(dot(mb, mb)) / kb;  // no branch: the lanes run together
     const double theta = kb > 0.0 ? theta_any : 0.0;
-    const double chi = Softening ? b.chi[l] : 0.0;
-    const double delta_c = f_max * (1.0 + chi) / kn;  // Eq. 3
-    const double bend_stretch = Moments ? b.beta[l] * rbar * std::fabs(theta) : 0.0;
-    const bool tensile = delta_n + bend_stretch >= delta_c;
+    const double delta_c = critical_stretch_m(f_max, kn, k.chi);  // Eq. 3
+    const bool tensile = tensile_failure(delta_n, theta, k.radius_m, k.beta, delta_c);
     bool shear = false;
     if (ShearFailure) {
-      const double twist_Pa = Moments ? b.beta[l] * std::fabs(mt) * rbar / polar : 0.0;
-      const double tau = std::sqrt(dot(fs, fs)) / area + twist_Pa;
-      const double sigma = force_n / area < b.sigma_c_Pa[l] ? force_n / area : b.sigma_c_Pa[l];
-      const double coulomb_Pa = b.tau_c_Pa[l] - sigma * b.tan_phi[l];
-      const double strength = Coulomb & (b.tan_phi[l] != 0.0) ? coulomb_Pa : b.tau_c_Pa[l];
+      const double tau =
+          shear_stress_Pa(std::sqrt(dot(fs, fs)), mt, area, k.radius_m, k.polar_m4, k.beta);
+      const double strength =
+          Coulomb ? shear_strength_Pa(b.tau_c_Pa[l], force_n, area, k.tan_phi, b.sigma_c_Pa[l])
+                  : b.tau_c_Pa[l];
       shear = tau >= strength;
     }
     const bool elastic = rotation_ok & on_elastic_branch & !tensile & !shear;

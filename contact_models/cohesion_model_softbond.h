@@ -1,6 +1,8 @@
 // Cohesion model "softbond": the displacement-softening parallel bond of
 // Ma & Huang with brittle shear failure, bending and twisting moments.
-// LIGGGHTS glue only: the law is contact_models/physics/bond_law.h.
+// LIGGGHTS glue only: the law is contact_models/physics/bond_law.h, every bond is computed by
+// the bond store fix (fixes/fix_softbond_bonds.h), and the point contact and friction of every
+// pair, bonded or not, are the normal and tangential models' (doc/ARCHITECTURE.md).
 //
 //   pair_style gran model pfc/linear tangential history cohesion softbond
 //       [moments on|off] [shearFailure on|off] [softening on|off]
@@ -26,24 +28,19 @@ template <>
 class CohesionModel<COHESION_SOFTBOND> : public CohesionModelBase {
  public:
   CohesionModel(LAMMPS *lmp, IContactHistorySetup *hsetup, class ContactModelBase *cmb)
-      : CohesionModelBase(lmp, hsetup, cmb), glue_(lmp, hsetup, cmb->is_wall()) {}
+      : CohesionModelBase(lmp, hsetup, cmb), glue_(lmp, cmb->is_wall()) {}
 
   void registerSettings(Settings &settings) { glue_.register_settings(settings); }
   void postSettings(IContactHistorySetup *, ContactModelBase *) {}
   void connectToProperties(PropertyRegistry &registry) { glue_.connect(registry); }
 
-  void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces, ForceData &j_forces) {
-    if (glue_.bonds_done_by_loop()) return;  // the specialised pair loop did the bond
-    glue_.contact(sidata, sidata.kn, sidata.kt, i_forces, j_forces);
+  void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &, ForceData &) {
+    glue_.touching(sidata);
   }
-  void surfacesClose(SurfacesCloseData &scdata, ForceData &i_forces, ForceData &j_forces) {
-    glue_.contact(scdata, 0.0, 0.0, i_forces, j_forces);
-  }
+  void surfacesClose(SurfacesCloseData &, ForceData &, ForceData &) {}
   void endSurfacesIntersect(SurfacesIntersectData &, ForceData &, ForceData &) {}
-  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) { glue_.begin_pass(); }
-  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) { glue_.end_pass(); }
-
-  softbond::glue::BondGlue &glue() { return glue_; }
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) {}
 
  private:
   softbond::glue::BondGlue glue_;

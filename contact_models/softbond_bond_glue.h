@@ -1,36 +1,30 @@
-// LIGGGHTS glue of the softbond cohesion model: history slots, settings,
-// properties, pair ordering, kinematics, force application, installation,
-// break events and the critical-time-step report.  All bond physics is in
-// physics/bond_law.h.
+// LIGGGHTS glue of the softbond cohesion model: its pair_style keywords, its fix
+// property/global values, the checks of the scene, and the constants it hands to the bond
+// store fix (fixes/fix_softbond_bonds.h), which computes every bond. In the pair loop the
+// model itself only adds what a touching point contact contributes to the time-step estimate
+// and to the energy sum (doc/ARCHITECTURE.md).
 #ifndef SOFTBOND_BOND_GLUE_H
 #define SOFTBOND_BOND_GLUE_H
 
 #include <mpi.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstring>
 #include <sstream>
-#include <utility>
 #include <vector>
 
 #include "atom.h"
-#include "comm.h"
 #include "contact_interface.h"
-#include "contact_model_constants.h"
+#include "domain.h"
 #include "error.h"
+#include "fix_softbond_bonds.h"
 #include "force.h"
+#include "modify.h"
 #include "neighbor.h"
-#include "physics/bond_law.h"
-#include "physics/bond_strength_rng.h"
-#include "physics/critical_timestep.h"
 #include "property_registry.h"
 #include "settings.h"
+#include "softbond_bond_config.h"
 #include "softbond_properties.h"
-#include "softbond_runtime.h"
 #include "softbond_timestep_guard.h"
-#include "update.h"
 
 namespace softbond {
 namespace glue {
@@ -47,6 +41,13 @@ inline constexpr char kBondMomentFactor[] = "bondMomentFactor";
 inline constexpr char kBondFrictionAngle[] = "bondFrictionAngle";
 
 constexpr const char *kCohesionStyle = "cohesion softbond";
+// A friction spring restarts from zero when its contact opens, as a bonded pair's does when the
+// bond breaks and the particles part. LIGGGHTS's tangential models zero their history in
+// surfacesClose, which the pair loop calls only for pairs within contactDistanceFactor x
+// (R1 + R2). A band of 1 % is more than any pair opens in one step (that would take
+// 0.01 (R1 + R2)/dt of relative speed, 200 m/s for 2 mm spheres at dt = 1e-7 s), so every
+// opening contact passes through it [-].
+constexpr double kFrictionResetBand = 1.01;
 constexpr double kDegToRad = kPi / 180.0;  // [rad/deg]
 
 // Per type pair bond parameters, connected from fix property/global.
@@ -63,163 +64,214 @@ struct BondProperties {
   double **friction_angle_deg = nullptr;
 };
 
-// Per type pair constants of the bond law, prepared once per run.
-struct PairParams {
-  double modulus_Pa;           // Ebar_c [Pa]
-  double inv_stiffness_ratio;  // 1/kappabar [-]
-  double radius_multiplier;    // lambdabar [-]
-  double beta;                 // moment contribution factor [-]
-  double chi;                  // softening coefficient [-]
-  double tan_phi;              // tan of the bond friction angle [-]
+// newton pair and the atom style, checked at pair_style once the box exists (the atom style
+// is then fixed; newton pair could change only through the two-argument 'newton off on', which
+// this check rejects too early) and again at init. The pair_style check is the one that names
+// this style: at init, pair gran's own checks of both run before the models connect.
+inline void check_newton_and_atom_style(LAMMPS_NS::LAMMPS *lmp) {
+  if (lmp->force->newton_pair)
+    lmp->error->all(FLERR,
+                    "cohesion softbond: newton pair = on is not supported; accepted: off "
+                    "(use 'newton off'; granular pair styles with contact history need it)");
+  LAMMPS_NS::Atom *atom = lmp->atom;
+  if (atom->radius_flag && atom->omega_flag && atom->rmass_flag) return;
+  std::ostringstream s;
+  s << "cohesion softbond: atom_style " << atom->atom_style << " lacks per-atom";
+  if (!atom->radius_flag) s << " radius";
+  if (!atom->rmass_flag) s << " rmass";
+  if (!atom->omega_flag) s << " omega";
+  s << "; accepted: an atom style with radius, rmass and omega (atom_style granular or sphere)";
+  lmp->error->all(FLERR, s.str().c_str());
+}
+
+// dtSafetyAction error|warn, one setting object per Settings.
+inline void register_dt_safety_action(::Settings &settings, bool &target) {
+  auto &map = access::settings_map(settings);
+  ::Setting *&slot = map[DtSafetyActionSetting::kName];
+  if (!slot) slot = new DtSafetyActionSetting();
+  static_cast<DtSafetyActionSetting *>(slot)->registerTarget(target);
+}
+
+// Radius, mass and position of every atom: positive and finite, so that a malformed data file
+// (e.g. a diameter that read_data parsed as 0) stops here, naming the atom, not later in an
+// unrelated style.
+inline void check_atom_values(LAMMPS_NS::LAMMPS *lmp) {
+  LAMMPS_NS::Atom *atom = lmp->atom;
+  double bad = HUGE_VAL, first = HUGE_VAL;  // lowest bad atom ID
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double r = atom->radius[i], m = atom->rmass[i], *x = atom->x[i];
+    const bool ok = std::isfinite(r) && r > 0.0 && std::isfinite(m) && m > 0.0 &&
+                    std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
+    if (!ok && atom->tag[i] < bad) bad = atom->tag[i];
+  }
+  MPI_Allreduce(&bad, &first, 1, MPI_DOUBLE, MPI_MIN, lmp->world);
+  if (!std::isfinite(first)) return;
+  std::ostringstream s;
+  s << "cohesion softbond: atom " << first << " has a radius, mass or position that is "
+    << "zero, negative or not finite";
+  const int i = atom->map_style ? atom->map(static_cast<int>(first)) : -1;
+  if (i >= 0 && i < atom->nlocal)
+    s << " (radius " << atom->radius[i] << " m, mass " << atom->rmass[i] << " kg, x "
+      << atom->x[i][0] << " " << atom->x[i][1] << " " << atom->x[i][2] << " m)";
+  s << "; accepted: radius > 0 m, mass > 0 kg, finite x (a truncated or malformed data file?)";
+  lmp->error->all(FLERR, s.str().c_str());
+}
+
+// Optional per type pair property: connected if defined, else a constant.
+class OptionalPairProperty {
+ public:
+  double **get(double fallback, int ntypes) {
+    const int n = ntypes + 1;
+    storage_.assign(n * n, fallback);
+    rows_.resize(n);
+    for (int a = 0; a < n; ++a) rows_[a] = &storage_[a * n];
+    return rows_.data();
+  }
+
+ private:
+  std::vector<double> storage_;
+  std::vector<double *> rows_;
 };
 
-// Kinematics of a pair in the canonical frame (particle 1 = lower atom ID).
-struct PairFrame {
-  int p1, p2;   // local/ghost indices of particles 1 and 2
-  bool i_is_1;  // the framework's i is particle 1
-  double r1_m, r2_m;
-  double arm1_m;  // |x_c - x1| = R1 + g/2 [m]
-  double arm2_m;  // |x_c - x2| = R2 + g/2 [m]
-  BondKinematics k;
-};
-
-// What the specialised pair loop's bonded pairs read, fetched once per pass instead of once
-// per pair (loop_pass()).
-struct LoopPass {
-  double **x;
-  const double *radius;
-  const int *tag;
-  const int *type;
-  double **v;
-  double **omega;
-  int nlocal;
-  double dt_s;
-  bool census;         // count or collect intact bonds (SoftbondRuntime)
-  bool collect_bonds;  // collect intact bonds (SoftbondRuntime)
-};
-
-using BondKernel = BondForces (*)(const BondConstants &, BondHistory &, const BondKinematics &,
-                                  Unloading);
-
-// Kernel variants: effects that are off are compiled out of the per-bond step. Bit 4 of the
-// index: moments, 3: shearFailure, 2: softening, 1: Coulomb strength, 0: rotation project.
-constexpr bool variant_bit(int index, int bit) { return (index >> bit) & 1; }
-template <int Index>
-constexpr FrameUpdate variant_update() {
-  return variant_bit(Index, 0) ? FrameUpdate::Project : FrameUpdate::Exact;
-}
-inline int variant_index(bool moments, bool shear, bool soften, bool coulomb, bool project) {
-  return (moments << 4) | (shear << 3) | (soften << 2) | (coulomb << 1) | int(project);
-}
-constexpr int kVariants = 32;
-
-template <int Index>
-BondForces kernel_instance(const BondConstants &c, BondHistory &h, const BondKinematics &k,
-                           Unloading rule) {
-  return bond_step<variant_bit(Index, 4), variant_bit(Index, 3), variant_bit(Index, 2),
-                   variant_bit(Index, 1), variant_update<Index>()>(c, h, k, rule);
-}
-
-template <int... I>
-constexpr std::array<BondKernel, kVariants> kernel_table(std::integer_sequence<int, I...>) {
-  return {kernel_instance<I>...};
-}
-
-// Selects the specialised kernel once at setup.
-inline BondKernel select_kernel(int variant) {
-  static constexpr std::array<BondKernel, kVariants> table =
-      kernel_table(std::make_integer_sequence<int, kVariants>());
-  return table[variant];
+template <const char *Name>
+double **optional_pair_property(PropertyRegistry &registry, OptionalPairProperty &holder,
+                                double fallback, const char *unit, const Range &range) {
+  LAMMPS_NS::LAMMPS *lmp = registry.getLAMMPS();
+  const int n = lmp->atom->ntypes;
+  if (!lmp->modify->find_fix_property(Name, "property/global", "peratomtypepair", n, n,
+                                      kCohesionStyle, false))
+    return holder.get(fallback, n);
+  double **target = nullptr;
+  connect_pair_property<Name>(registry, target, kCohesionStyle, unit, range);
+  return target;
 }
 
 class BondGlue {
  public:
-  BondGlue(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::IContactHistorySetup *hsetup, bool is_wall);
+  BondGlue(LAMMPS_NS::LAMMPS *lmp, bool is_wall) : lmp_(lmp), is_wall_(is_wall) {}
 
-  void register_settings(::Settings &settings);
-  void connect(PropertyRegistry &registry);
-  void begin_pass();
-  void end_pass();
-
-  // One pair evaluation; kn/ks are the point-contact stiffnesses when touching.
-  void contact(LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point, double ks_point,
-               LIGGGHTS::ContactModels::ForceData &i_forces,
-               LIGGGHTS::ContactModels::ForceData &j_forces);
-
-  // Fast path of the specialised pair loop (softbond_pair_style.h).
-  bool loop_path_ready() const;
-  int history_offset() const { return history_offset_; }
-  const PairParams &pair_params(int type1, int type2) const {
-    return pair_params_[type1 * ntypes1_ + type2];
+  void register_settings(::Settings &settings) {
+    if (!is_wall_ && lmp_->domain->box_exist) {
+      check_newton_and_atom_style(lmp_);
+      FixSoftbondBonds::ensure(lmp_);  // takes its bonds from a restart file right away
+    }
+    settings.registerOnOff("moments", moments_, true);
+    settings.registerOnOff("shearFailure", shear_failure_, true);
+    settings.registerOnOff("softening", softening_, true);
+    settings.registerOnOff("elasticUnloading", elastic_unloading_, false);
+    settings.registerDoubleSetting("dtSafety", dt_safety_, 0.8);
+    register_dt_safety_action(settings, dt_stop_);
+    register_choice(settings, kCohesionStyle, "rotation", {"exact", "project"}, rotation_, 0);
+    if (!is_wall_) register_unknown_keyword_guard(settings, kCohesionStyle);
   }
-  int variant() const { return variant_; }
-  LoopPass loop_pass() const;
-  // While set, the cohesion model skips contact() for touching pairs: the specialised pair loop
-  // has done the bond part of each pair itself (loop_bonded) before the contact models run.
-  void set_bonds_done_by_loop(bool done) { bonds_done_by_loop_ = done; }
-  bool bonds_done_by_loop() const { return bonds_done_by_loop_; }
-  // contact() for a bonded pair, touching or not, kernel variant Index (see variant_index);
-  // ri, rj are the radii of i and j.
-  template <int Index>
-  void loop_bonded(const LoopPass &pass, int i, int j, double ri, double rj, const double delta[3],
-                   double rsq, double *contact_history, int *contact_flags, double *force_i,
-                   double *torque_i, double *force_j, double *torque_j);
+
+  // At every run's init: checks, properties, the store's constants, the time-step check.
+  void connect(PropertyRegistry &registry) {
+    if (is_wall_) return;
+    check_newton_and_atom_style(lmp_);
+    check_atom_values(lmp_);
+    if (!(dt_safety_ > 0.0 && dt_safety_ <= 2.0)) {
+      std::ostringstream s;
+      s << "cohesion softbond: dtSafety = " << dt_safety_
+        << " is out of range; accepted range (0, 2]";
+      lmp_->error->all(FLERR, s.str().c_str());
+    }
+    connect_properties(registry);
+    lmp_->neighbor->register_contact_dist_factor(kFrictionResetBand);
+    store_ = FixSoftbondBonds::ensure(lmp_);
+    store_->configure(model_config());
+    store_->timestep_estimator().arm(dt_safety_, dt_stop_);
+    ensure_guard_fix(lmp_);
+  }
+
+  // A touching contact of i and j (kn, ks its point-contact stiffnesses): its share of the
+  // time-step estimate and of the point-contact energy, when either is being summed.
+  void touching(const LIGGGHTS::ContactModels::SurfacesIntersectData &d) {
+    FixSoftbondBonds *store = store_ ? store_ : (store_ = FixSoftbondBonds::find(lmp_));
+    if (!store) return;
+    if (store->timestep_estimator().active() && d.kn > 0.0) add_timestep_stiffness(*store, d);
+    if (!is_wall_ && store->sum_energy() && owns_pair(d.i, d.j)) {
+      const double overlap = d.radsum - std::sqrt(d.rsq);
+      if (overlap > 0.0) store->add_point_energy(0.5 * d.kn * overlap * overlap);
+    }
+  }
 
  private:
-  void connect_properties(PropertyRegistry &registry);
-  void choose_kernel();
-  void register_contact_distance();
-  PairFrame pair_frame(const LIGGGHTS::ContactModels::SurfacesCloseData &d, bool update) const;
-  BondConstants constants(const PairFrame &f) const;
-  bool try_install(BondHistory &h, const PairFrame &f);
-  PairFrame pair_frame(int i, int j, const double delta[3], double rsq, bool update) const;
-  static PairFrame loop_frame(const LoopPass &pass, int i, int j, double ri, double rj,
-                              const double delta[3], double rsq);
-  static PairFrame ordered_frame(const int *tag, int i, int j, double ri, double rj,
-                                 const double delta[3], double rsq);
-  static void frame_geometry(PairFrame &f, const double delta[3], double rsq);
-  static void frame_motion(PairFrame &f, const double *v1, const double *v2, const double *w1,
-                           const double *w2, double dt_s);
-  BondConstants constants(const PairFrame &f, const int *type) const;
-  static void apply(const PairFrame &f, const BondForces &b, double *force_i, double *torque_i,
-                    double *force_j, double *torque_j);
-  void after_step(const PairFrame &f, const BondForces &b, const BondHistory &h);
-  void after_loop_step(const LoopPass &pass, const PairFrame &f, const BondForces &b,
-                       const BondHistory &h);
-  void book_owned_step(const PairFrame &f, const BondForces &b, const BondHistory &h);
-  [[gnu::noinline]] void record_break(const PairFrame &f, const BondForces &b,
-                                      const BondHistory &h) const;
-  [[gnu::noinline]] void collect_bond(const PairFrame &f, const BondHistory &h) const;
+  // newton off: a pair straddling two ranks is computed on both; it is counted on the rank of
+  // its local i when j is local too, or when i has the lower atom ID.
+  bool owns_pair(int i, int j) const {
+    return j < lmp_->atom->nlocal || lmp_->atom->tag[i] < lmp_->atom->tag[j];
+  }
 
-  void add_point_energy(const LIGGGHTS::ContactModels::SurfacesCloseData &d, double kn_point) const;
-  bool owns_pair(int i, int j) const;
-  bool owns_pair(const LIGGGHTS::ContactModels::SurfacesCloseData &d) const;
-  bool owns_pair(const PairFrame &f) const;
-  void add_timestep_stiffness(const PairFrame &f, bool bonded, double kn_point, double ks_point);
-  void add_wall_timestep_stiffness(const LIGGGHTS::ContactModels::SurfacesCloseData &d,
-                                   double kn_point, double ks_point);
+  void connect_properties(PropertyRegistry &r) {
+    const char *s = kCohesionStyle;
+    connect_pair_property<kBondModulus>(r, p_.modulus_Pa, s, "Pa", positive());
+    connect_pair_property<kBondStiffnessRatio>(r, p_.stiffness_ratio, s, "-", positive());
+    connect_pair_property<kBondTensileStrength>(r, p_.sigma_mean_Pa, s, "Pa", positive());
+    connect_pair_property<kBondTensileStrengthSD>(r, p_.sigma_sd_Pa, s, "Pa", non_negative());
+    connect_pair_property<kBondShearStrength>(r, p_.tau_mean_Pa, s, "Pa", positive());
+    connect_pair_property<kBondShearStrengthSD>(r, p_.tau_sd_Pa, s, "Pa", non_negative());
+    connect_pair_property<kBondSoftening>(r, p_.chi, s, "-", non_negative());
+    p_.radius_multiplier =
+        optional_pair_property<kBondRadiusMultiplier>(r, lambda_, 1.0, "-", positive());
+    p_.beta = optional_pair_property<kBondMomentFactor>(r, beta_, 1.0, "-", closed(0.0, 1.0));
+    p_.friction_angle_deg = optional_pair_property<kBondFrictionAngle>(
+        r, phi_, 0.0, "deg", {0.0, true, 89.0, "[0, 89]"});
+  }
+
+  BondModelConfig model_config() const {
+    BondModelConfig c;
+    const int n = lmp_->atom->ntypes;
+    c.ntypes = n;
+    c.pairs.assign((n + 1) * (n + 1), BondPairParams{});
+    bool any_chi = false, any_phi = false;
+    for (int a = 1; a <= n; ++a)
+      for (int b = 1; b <= n; ++b) {
+        any_chi = any_chi || p_.chi[a][b] > 0.0;
+        any_phi = any_phi || p_.friction_angle_deg[a][b] > 0.0;
+        c.pairs[a * (n + 1) + b] = {p_.modulus_Pa[a][b],
+                                    1.0 / p_.stiffness_ratio[a][b],
+                                    p_.radius_multiplier[a][b],
+                                    p_.beta[a][b],
+                                    p_.chi[a][b],
+                                    std::tan(p_.friction_angle_deg[a][b] * kDegToRad),
+                                    p_.sigma_mean_Pa[a][b],
+                                    p_.sigma_sd_Pa[a][b],
+                                    p_.tau_mean_Pa[a][b],
+                                    p_.tau_sd_Pa[a][b]};
+      }
+    c.variant = variant_index(moments_, shear_failure_, softening_ && any_chi,
+                              shear_failure_ && any_phi, rotation_ == 1);
+    c.rule = elastic_unloading_ ? Unloading::Elastic : Unloading::Secant;
+    c.softening = softening_;
+    c.dt_safety = dt_safety_;
+    c.dt_stop = dt_stop_;
+    return c;
+  }
+
+  // Point-contact stiffness on the local atoms of a touching contact: kn translational,
+  // ks R^2 rotational (a wall contact: atom i only).
+  void add_timestep_stiffness(FixSoftbondBonds &store,
+                              const LIGGGHTS::ContactModels::SurfacesIntersectData &d) const {
+    TimestepEstimator &e = store.timestep_estimator();
+    const int nlocal = lmp_->atom->nlocal;
+    const double *radius = lmp_->atom->radius;
+    if (d.i < nlocal) e.add(d.i, d.kn, d.kt * radius[d.i] * radius[d.i]);
+    if (!d.is_wall && d.j < nlocal) e.add(d.j, d.kn, d.kt * radius[d.j] * radius[d.j]);
+  }
 
   LAMMPS_NS::LAMMPS *lmp_;
   bool is_wall_;
-  bool bonds_done_by_loop_ = false;
-  int history_offset_ = -1;
+  FixSoftbondBonds *store_ = nullptr;
   bool moments_ = true, shear_failure_ = true, softening_ = true, elastic_unloading_ = false;
   double dt_safety_ = 0.8;
   bool dt_stop_ = true;  // dtSafetyAction error (true) or warn
   int rotation_ = 0;     // 'rotation': 0 exact (quaternion), 1 project
   BondProperties p_;
-  BondKernel kernel_ = nullptr;
-  int variant_ = 0;
-  std::vector<PairParams> pair_params_;  // (ntypes+1)^2, row-major by type
-  int ntypes1_ = 0;                      // ntypes + 1
-  SoftbondRuntime *rt_ = &SoftbondRuntime::instance();
-  Unloading rule_ = Unloading::Secant;
-  TimestepEstimator &dt_estimator_ = TimestepEstimator::shared();
+  OptionalPairProperty lambda_, beta_, phi_;
 };
 
 }  // namespace glue
 }  // namespace softbond
-
-#include "softbond_bond_glue_impl.h"
 
 #endif

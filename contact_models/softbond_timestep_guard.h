@@ -1,10 +1,11 @@
 // Critical-time-step guard of the softbond model (LIGGGHTS glue).  The
 // first force evaluation of every run (its setup) sums per atom the
-// translational and rotational stiffness of its bonds, touching ball-ball
-// contacts and touching wall contacts (wall kn = pi R E_c); fix
-// softbond/guard, which the cohesion softbond model creates as the last fix,
-// then compares the time step with dtSafety x the critical step in its setup,
-// after the walls' setup force evaluation and before the first step.
+// translational and rotational stiffness of its bonds (the bond store fix),
+// touching ball-ball contacts and touching wall contacts (wall kn = pi R E_c;
+// the cohesion model's contact callbacks); fix softbond/guard, which the
+// cohesion softbond model creates as the last fix, then compares the time
+// step with dtSafety x the critical step in its setup, after the walls' setup
+// force evaluation and before the first step.
 #ifndef SOFTBOND_TIMESTEP_GUARD_H
 #define SOFTBOND_TIMESTEP_GUARD_H
 
@@ -29,21 +30,18 @@
 namespace softbond {
 namespace glue {
 
-// Per-atom stiffness sums of the setup force evaluation (model-spec.md §7.1),
-// shared by the pair and the wall instances of the model.
+// Per-atom stiffness sums of the setup force evaluation (doc/model.md,
+// "Time step"); held by the bond store fix, fed by it and by the pair and wall
+// instances of the model.
 class TimestepEstimator {
  public:
-  static TimestepEstimator &shared() {
-    static TimestepEstimator estimator;
-    return estimator;
-  }
   // Requested at every run's init (connectToProperties of the pair model).
   void arm(double safety, bool stop) {
     armed_ = true;
     safety_ = safety;
     stop_ = stop;
   }
-  // First pair pass after arm(): start summing.
+  // First force evaluation after arm(): start summing.
   void begin_if_armed(int nmax) {
     if (!armed_) return;
     armed_ = false;
@@ -52,8 +50,6 @@ class TimestepEstimator {
     kr_.assign(nmax, 0.0);
   }
   bool active() const { return active_; }
-  // Armed or summing: the pair pass must go through the generic contact path.
-  bool busy() const { return armed_ || active_; }
   void add(int i, double kt_N_per_m, double kr_Nm_per_rad) {
     kt_[i] += kt_N_per_m;
     kr_[i] += kr_Nm_per_rad;

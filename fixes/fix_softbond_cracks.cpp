@@ -19,6 +19,7 @@
 #include <sstream>
 
 #include "comm.h"
+#include "fix_softbond_bonds.h"
 #include "modify.h"
 #include "error.h"
 #include "fix_args.h"
@@ -176,10 +177,6 @@ FixSoftbondCracks::FixSoftbondCracks(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
                  "'unfix' it first)");
   parse(narg, arg);
   open_outputs();
-  SoftbondRuntime &rt = SoftbondRuntime::instance();
-  rt.record_breaks = true;
-  rt.count_bonds = true;
-  rt.breaks.clear();
 }
 
 // Opens the table and probes the VTK prefixes on rank 0; every rank stops
@@ -217,10 +214,6 @@ FixSoftbondCracks::~FixSoftbondCracks() {
   if (csv_) fclose(csv_);
   delete crack_series_;
   delete bond_series_;
-  SoftbondRuntime &rt = SoftbondRuntime::instance();
-  rt.record_breaks = false;
-  rt.count_bonds = false;
-  rt.collect_bonds = false;
 }
 
 void FixSoftbondCracks::parse(int narg, char **arg) {
@@ -263,14 +256,15 @@ void FixSoftbondCracks::parse(int narg, char **arg) {
   }
 }
 
-int FixSoftbondCracks::setmask() {
-  return LAMMPS_NS::FixConst::END_OF_STEP | LAMMPS_NS::FixConst::PRE_FORCE;
-}
+int FixSoftbondCracks::setmask() { return LAMMPS_NS::FixConst::END_OF_STEP; }
 
+// The bond store records breaks while a fix of this style exists (FixSoftbondBonds::init).
 void FixSoftbondCracks::init() {
-  SoftbondRuntime &rt = SoftbondRuntime::instance();
-  rt.record_breaks = true;
-  rt.count_bonds = true;
+  store_ = FixSoftbondBonds::find(lmp);
+  if (!store_ || !store_->configured())
+    error->all(FLERR,
+               "fix softbond/cracks: no pair style with 'cohesion softbond' is defined; define "
+               "'pair_style gran model pfc/linear ... cohesion softbond' before the run");
 }
 
 double FixSoftbondCracks::sim_time_s() const { return update->get_cur_time() + time_offset_s_; }
@@ -289,12 +283,6 @@ bool FixSoftbondCracks::output_step(int every) const {
   return every > 0 && update->ntimestep % every == 0;
 }
 
-void FixSoftbondCracks::setup_pre_force(int vflag) { pre_force(vflag); }
-
-void FixSoftbondCracks::pre_force(int) {
-  SoftbondRuntime::instance().collect_bonds = bond_series_ && output_step(bond_every_);
-}
-
 // Events are gathered only at steps that already pay for output (thermo,
 // VTK), at restart writes, when a value of the fix is asked for, and at the
 // end of a run: a step without output costs no MPI collective.
@@ -311,24 +299,23 @@ void FixSoftbondCracks::post_run() { collect(); }
 // so the table does not depend on the MPI layout.  One MPI_Allreduce of the
 // pending counts (and of the bond census); the gather only if a bond broke.
 void FixSoftbondCracks::collect() {
-  SoftbondRuntime &rt = SoftbondRuntime::instance();
-  double local[6] = {double(rt.breaks.size()),  0, 0, 0, double(rt.bonds_intact),
-                     double(rt.bonds_softening)};
-  for (const BreakEvent &e : rt.breaks) {
-    local[e.mode == 1 ? 1 : 2] += 1.0;
+  const std::vector<BreakEvent> breaks = store_->take_breaks();
+  const std::pair<int64_t, int64_t> census = store_->census();
+  double local[4] = {double(breaks.size()), 0, 0, 0};
+  for (const BreakEvent &e : breaks) {
+    local[e.mode == kCrackTensile ? 1 : 2] += 1.0;
     local[3] += e.info.both_criteria ? 1.0 : 0.0;
   }
-  double global[6];
-  MPI_Allreduce(local, global, 6, MPI_DOUBLE, MPI_SUM, world);
+  double global[4];
+  MPI_Allreduce(local, global, 4, MPI_DOUBLE, MPI_SUM, world);
   n_tensile_ += global[1];
   n_shear_ += global[2];
   n_ties_ += global[3];
-  bonds_intact_ = global[4];
-  bonds_softening_ = global[5];
+  bonds_intact_ = double(census.first);
+  bonds_softening_ = double(census.second);
   if (global[0] == 0.0) return;
-  std::vector<double> packed(rt.breaks.size() * kPacked);
-  for (size_t e = 0; e < rt.breaks.size(); ++e) pack(rt.breaks[e], &packed[e * kPacked]);
-  rt.breaks.clear();
+  std::vector<double> packed(breaks.size() * kPacked);
+  for (size_t e = 0; e < breaks.size(); ++e) pack(breaks[e], &packed[e * kPacked]);
   const std::vector<double> all = gather_to_root(world, packed);
   if (comm->me != 0) return;
   std::vector<BreakEvent> events;
@@ -388,38 +375,99 @@ void FixSoftbondCracks::write_crack_vtk() {
   writer->Write();
 }
 
+namespace {
+
+// Doubles per bond segment in the gather of write_bond_vtk.
+constexpr int kSegmentDoubles = 20;
+
+void pack_segment(const BondSegment &s, double *out) {
+  const double v[kSegmentDoubles] = {s.x1_m[0],
+                                     s.x1_m[1],
+                                     s.x1_m[2],
+                                     s.x2_m[0],
+                                     s.x2_m[1],
+                                     s.x2_m[2],
+                                     s.softened,
+                                     s.damage,
+                                     double(s.id1),
+                                     double(s.id2),
+                                     s.normal_force_N,
+                                     s.shear_force_N[0],
+                                     s.shear_force_N[1],
+                                     s.shear_force_N[2],
+                                     s.bend_moment_Nm[0],
+                                     s.bend_moment_Nm[1],
+                                     s.bend_moment_Nm[2],
+                                     s.twist_moment_Nm,
+                                     s.normal_stress_Pa,
+                                     s.shear_stress_Pa};
+  std::memcpy(out, v, sizeof(v));
+}
+
+// A named cell array of components values per bond, taken from the gathered segments at
+// offset first.
+vtkSmartPointer<vtkDoubleArray> segment_array(const std::vector<double> &all, const char *name,
+                                              int first, int components) {
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  for (size_t k = 0; k < all.size(); k += kSegmentDoubles) a->InsertNextTuple(&all[k + first]);
+  return a;
+}
+
+// Gathered segments in (id1, id2) order, so that a frame does not depend on the MPI layout.
+void sort_segments(std::vector<double> &all) {
+  const size_t n = all.size() / kSegmentDoubles;
+  std::vector<size_t> order(n);
+  for (size_t k = 0; k < n; ++k) order[k] = k;
+  auto ids = [&](size_t k) {
+    return std::make_pair(all[k * kSegmentDoubles + 8], all[k * kSegmentDoubles + 9]);
+  };
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return ids(a) < ids(b); });
+  std::vector<double> sorted(all.size());
+  for (size_t k = 0; k < n; ++k)
+    std::copy(&all[order[k] * kSegmentDoubles], &all[order[k] * kSegmentDoubles] + kSegmentDoubles,
+              &sorted[k * kSegmentDoubles]);
+  all.swap(sorted);
+}
+
+}  // namespace
+
 void FixSoftbondCracks::write_bond_vtk() {
-  SoftbondRuntime &rt = SoftbondRuntime::instance();
-  constexpr int n = 10;
-  std::vector<double> local(rt.bonds.size() * n);
-  for (size_t b = 0; b < rt.bonds.size(); ++b) {
-    const BondSegment &s = rt.bonds[b];
-    const double v[n] = {s.x1_m[0], s.x1_m[1],  s.x1_m[2], s.x2_m[0],     s.x2_m[1],
-                         s.x2_m[2], s.softened, s.damage,  double(s.id1), double(s.id2)};
-    std::memcpy(&local[b * n], v, sizeof(v));
-  }
-  rt.bonds.clear();
-  rt.collect_bonds = false;
-  const std::vector<double> all = gather_to_root(world, local);
+  const std::vector<BondSegment> segments = store_->segments();
+  std::vector<double> local(segments.size() * kSegmentDoubles);
+  for (size_t b = 0; b < segments.size(); ++b) pack_segment(segments[b], &local[b * kSegmentDoubles]);
+  std::vector<double> all = gather_to_root(world, local);
   if (comm->me != 0) return;
+  sort_segments(all);
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   auto softened = vtkSmartPointer<vtkIntArray>::New();
-  auto damage = vtkSmartPointer<vtkDoubleArray>::New();
+  auto ids = vtkSmartPointer<vtkIntArray>::New();
   softened->SetName("softened");
-  damage->SetName("damage");
-  for (size_t k = 0; k < all.size(); k += n) {
-    const vtkIdType ids[2] = {points->InsertNextPoint(&all[k]),
+  ids->SetName("ids");
+  ids->SetNumberOfComponents(2);
+  for (size_t k = 0; k < all.size(); k += kSegmentDoubles) {
+    const vtkIdType pts[2] = {points->InsertNextPoint(&all[k]),
                               points->InsertNextPoint(&all[k + 3])};
-    lines->InsertNextCell(2, ids);
+    lines->InsertNextCell(2, pts);
     softened->InsertNextValue(static_cast<int>(all[k + 6]));
-    damage->InsertNextValue(all[k + 7]);
+    const int pair[2] = {static_cast<int>(all[k + 8]), static_cast<int>(all[k + 9])};
+    ids->InsertNextTypedTuple(pair);
   }
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetLines(lines);
-  poly->GetCellData()->AddArray(softened);
-  poly->GetCellData()->AddArray(damage);
+  vtkCellData *cells = poly->GetCellData();
+  cells->AddArray(softened);
+  cells->AddArray(ids);
+  cells->AddArray(segment_array(all, "damage", 7, 1));
+  cells->AddArray(segment_array(all, "fn_N", 10, 1));
+  cells->AddArray(segment_array(all, "fs_N", 11, 3));
+  cells->AddArray(segment_array(all, "mb_Nm", 14, 3));
+  cells->AddArray(segment_array(all, "mt_Nm", 17, 1));
+  cells->AddArray(segment_array(all, "sigma_Pa", 18, 1));
+  cells->AddArray(segment_array(all, "tau_Pa", 19, 1));
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(bond_series_->add(update->ntimestep, sim_time_s()).c_str());
   writer->SetInputData(poly);
@@ -440,7 +488,7 @@ double FixSoftbondCracks::compute_vector(int k) {
     case 4:
       return n_tensile_ + n_shear_;
     case 5:
-      return double(SoftbondRuntime::instance().installed_last);
+      return double(store_->installed());
     default:
       return n_ties_;
   }

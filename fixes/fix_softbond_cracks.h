@@ -12,7 +12,7 @@
 //               points with arrays mode, normal, radius, step, ...) and P.pvd
 //   bonds P N   every N steps write P_<step>.vtp with the intact bonds as
 //               lines (cell arrays softened, damage) and P.pvd
-// Events are gathered only at output steps (thermo, VTK), when a value is
+// Events are taken from the bond store (fixes/fix_softbond_bonds.h) only at output steps (thermo, VTK), when a value is
 // read, at restart writes and at the end of a run.  The restart data hold
 // every crack so far.  One softbond/cracks fix per simulation.
 // Global vector (thermo: f_ID[k]): 1 intact bonds, 2 bonds in softening,
@@ -27,11 +27,12 @@
 #include <vector>
 
 #include "fix.h"
-#include "softbond_runtime.h"
+#include "softbond_records.h"
 
 namespace softbond {
 
 class PvdSeries;
+class FixSoftbondBonds;
 
 class FixSoftbondCracks : public LAMMPS_NS::Fix {
  public:
@@ -39,9 +40,7 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   ~FixSoftbondCracks() override;
   int setmask() override;
   void init() override;
-  void setup_pre_force(int vflag) override;
   void setup(int vflag) override;
-  void pre_force(int vflag) override;
   void end_of_step() override;
   void post_run() override;
   double compute_vector(int n) override;
@@ -58,6 +57,7 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   void write_bond_vtk();
   bool output_step(int every) const;
 
+  FixSoftbondBonds *store_ = nullptr;  // the bond store, found at init
   std::string csv_path_;
   bool append_ = false;
   FILE *csv_ = nullptr;

@@ -6,7 +6,7 @@
 
 #include "error.h"
 #include "modify.h"
-#include "softbond_runtime.h"
+#include "fix_softbond_bonds.h"
 
 namespace softbond {
 
@@ -22,14 +22,19 @@ FixSoftbondEnergy::FixSoftbondEnergy(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
   size_vector = 2;
   global_freq = 1;
   extvector = 1;
-  SoftbondRuntime::instance().sum_energy = true;
 }
 
-FixSoftbondEnergy::~FixSoftbondEnergy() { SoftbondRuntime::instance().sum_energy = false; }
+// The bond store sums the energies while a fix of this style exists (FixSoftbondBonds::init).
+void FixSoftbondEnergy::init() {
+  store_ = FixSoftbondBonds::find(lmp);
+  if (!store_ || !store_->configured())
+    error->all(FLERR,
+               "fix softbond/energy: no pair style with 'cohesion softbond' is defined; define "
+               "'pair_style gran model pfc/linear ... cohesion softbond' before the run");
+}
 
 double FixSoftbondEnergy::compute_vector(int k) {
-  const SoftbondRuntime &rt = SoftbondRuntime::instance();
-  const double local = k == 0 ? rt.bond_elastic_J : rt.point_elastic_J;
+  const double local = k == 0 ? store_->bond_energy_J() : store_->point_energy_J();
   double global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
   return global;

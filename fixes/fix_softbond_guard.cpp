@@ -12,7 +12,7 @@
 #include "output.h"
 #include "softbond_private_access.h"
 #include "thermo.h"
-#include "softbond_timestep_guard.h"
+#include "fix_softbond_bonds.h"
 #include "update.h"
 
 namespace softbond {
@@ -36,7 +36,7 @@ FixSoftbondGuard::FixSoftbondGuard(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
 int FixSoftbondGuard::setmask() { return LAMMPS_NS::FixConst::END_OF_STEP; }
 
 void FixSoftbondGuard::setup(int) {
-  glue::TimestepEstimator::shared().check(lmp);
+  if (FixSoftbondBonds *store = FixSoftbondBonds::find(lmp)) store->timestep_estimator().check(lmp);
   atoms_ = -1;
   check_atoms();
 }

@@ -8,15 +8,27 @@
 #include <sstream>
 #include <string>
 
+#include "comm.h"
 #include "error.h"
 #include "group.h"
 #include "fix_args.h"
-#include "softbond_runtime.h"
+#include "fix_softbond_bonds.h"
 
 namespace softbond {
 namespace {
 
 constexpr const char *kStyle = "fix softbond/install";
+constexpr double kMaxGap = 1.0;  // largest gap factor: a gap of the mean radius [-]
+
+FixSoftbondBonds *store_of(LAMMPS_NS::LAMMPS *lmp) {
+  FixSoftbondBonds *store = FixSoftbondBonds::find(lmp);
+  if (!store || !store->configured())
+    lmp->error->all(FLERR,
+                    "fix softbond/install: no pair style with 'cohesion softbond' is defined; "
+                    "define 'pair_style gran model pfc/linear ... cohesion softbond' before the "
+                    "run that installs bonds");
+  return store;
+}
 
 }  // namespace
 
@@ -40,8 +52,8 @@ FixSoftbondInstall::FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **
     }
     const double v = parse_number(error, kStyle, arg[a], arg[a + 1]);
     if (key == "gap") {
-      if (!(v >= 0.0 && v <= 2.0 * SoftbondRuntime::kMaxGapFactor))
-        out_of_range(error, kStyle, "gap", v, "[0, 0.04] (gap / mean radius)");
+      if (!(v >= 0.0 && v <= kMaxGap))
+        out_of_range(error, kStyle, "gap", v, "[0, 1] (gap / mean radius)");
       gap_factor_ = v;
     } else if (key == "seed") {
       if (!(v >= 0.0) || v != static_cast<long long>(v))
@@ -55,27 +67,30 @@ FixSoftbondInstall::FixSoftbondInstall(LAMMPS_NS::LAMMPS *lmp, int narg, char **
   }
 }
 
-int FixSoftbondInstall::setmask() { return LAMMPS_NS::FixConst::PRE_FORCE; }
+int FixSoftbondInstall::setmask() { return LAMMPS_NS::FixConst::PRE_NEIGHBOR; }
 
-void FixSoftbondInstall::setup_pre_force(int) {
-  if (done_) return;
-  BondInstallRequest &req = SoftbondRuntime::instance().install;
-  req.pending = true;
-  req.gap_factor = gap_factor_;
-  req.seed = static_cast<uint64_t>(seed_);
-  req.groupbit = groupbit;
-  req.min_gap_ratio = HUGE_VAL;
-  done_ = true;
+// The ghost atoms of the run must reach as far as the bonds this fix makes.
+void FixSoftbondInstall::init() {
+  if (!done_) store_of(lmp)->expect_install(gap_factor_);
 }
 
-// After the setup force evaluation the softbond model has taken the request;
-// if it is still pending, no cohesion softbond pair style exists.
+// After exchange and borders, so that every partner within the gap is a local or ghost atom.
+void FixSoftbondInstall::setup_pre_neighbor() {
+  if (done_) return;
+  done_ = true;
+  min_gap_ratio_ = HUGE_VAL;
+  installed_ = static_cast<double>(
+      store_of(lmp)->install(gap_factor_, static_cast<uint64_t>(seed_), groupbit, &min_gap_ratio_));
+  if (comm->me == 0) {
+    std::ostringstream s;
+    s << kStyle << ": installed " << installed_ << " bonds (gap factor " << gap_factor_
+      << ", seed " << seed_ << ")\n";
+    if (screen) fputs(s.str().c_str(), screen);
+    if (logfile) fputs(s.str().c_str(), logfile);
+  }
+}
+
 void FixSoftbondInstall::setup(int) {
-  if (SoftbondRuntime::instance().install.pending)
-    error->all(FLERR,
-               "fix softbond/install: no pair style with 'cohesion softbond' evaluated "
-               "any pair; define 'pair_style gran model pfc/linear ... cohesion softbond' "
-               "before the run that installs bonds");
   if (!installed_checked_) check_installed_any();
 }
 
@@ -83,9 +98,8 @@ void FixSoftbondInstall::setup(int) {
 // install, a wrong group, a too small gap): stop unless allowNone yes.
 void FixSoftbondInstall::check_installed_any() {
   installed_checked_ = true;
-  SoftbondRuntime &rt = SoftbondRuntime::instance();
-  if (rt.installed_last > 0 || allow_none_) return;
-  double gap = rt.install.min_gap_ratio;
+  if (installed_ > 0 || allow_none_) return;
+  double gap = min_gap_ratio_;
   MPI_Allreduce(MPI_IN_PLACE, &gap, 1, MPI_DOUBLE, MPI_MIN, world);
   std::ostringstream s;
   s << kStyle << ": installed 0 bonds: no pair of atoms in group '" << group->names[igroup]
@@ -93,14 +107,12 @@ void FixSoftbondInstall::check_installed_any() {
   if (std::isfinite(gap))
     s << "the smallest surface gap found is " << gap << " (R1 + R2)/2";
   else
-    s << "no pair of the group is within the neighbour cutoff";
-  s << ". Install before the contacts open, raise 'gap' (accepted range [0, 0.04]), or add "
+    s << "no two atoms of the group are within 2 Rmax (1 + gap/2) of each other";
+  s << ". Install before the contacts open, raise 'gap' (accepted range [0, 1]), or add "
        "'allowNone yes' to accept zero bonds";
   error->all(FLERR, s.str().c_str());
 }
 
-double FixSoftbondInstall::compute_scalar() {
-  return static_cast<double>(SoftbondRuntime::instance().installed_last);
-}
+double FixSoftbondInstall::compute_scalar() { return installed_; }
 
 }  // namespace softbond

@@ -20,7 +20,6 @@
 #include "pair_gran_base.h"
 #include "register_styles.h"
 #include "softbond_fix_registry.h"
-#include "softbond_pair_style.h"
 
 namespace softbond {
 namespace {
@@ -46,26 +45,12 @@ Walls::IGranularWall *create_wall(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixWallGran
   return new T(lmp, parent, hash);
 }
 
-template <int Tangential>
-using SoftbondStyle =
-    GranStyle<NORMAL_PFC_LINEAR, Tangential, COHESION_SOFTBOND, ROLLING_OFF, SURFACE_DEFAULT>;
-
-// The softbond combinations run the specialised pair loop (softbond_pair_style.h).
-template <typename Style, bool Softbond = Style::COHESION == COHESION_SOFTBOND>
-struct PairStyleOf {
-  using type = PairStyles::Granular<ContactModel<Style>>;
-};
-template <typename Style>
-struct PairStyleOf<Style, true> {
-  using type = glue::SoftbondGranular<Style>;
-};
-
 template <int Normal, int Tangential, int Cohesion>
 void register_combination() {
   using Style = GranStyle<Normal, Tangential, Cohesion, ROLLING_OFF, SURFACE_DEFAULT>;
   using Model = ContactModel<Style>;
   PairStyles::Factory::instance().addStyle("gran", Style::HASHCODE,
-                                           &create_pair<typename PairStyleOf<Style>::type>);
+                                           &create_pair<PairStyles::Granular<Model>>);
   Walls::Factory::instance().addStyle("gran", Style::HASHCODE,
                                       &create_wall<Walls::Granular<Model>>);
 }
@@ -84,25 +69,6 @@ void register_contact_models() {
 }
 
 }  // namespace
-
-namespace access {
-// Grants for the specialised pair loop (softbond_pair_style.h).
-template <int T>
-using SoftbondModel = LIGGGHTS::ContactModels::ContactModel<SoftbondStyle<T>>;
-template struct Grant<GranularModelMember<SoftbondModel<TANGENTIAL_OFF>>,
-                      &LIGGGHTS::PairStyles::Granular<SoftbondModel<TANGENTIAL_OFF>>::cmodel>;
-template struct Grant<GranularModelMember<SoftbondModel<TANGENTIAL_HISTORY>>,
-                      &LIGGGHTS::PairStyles::Granular<SoftbondModel<TANGENTIAL_HISTORY>>::cmodel>;
-template struct Grant<CohesionMember<SoftbondStyle<TANGENTIAL_OFF>>,
-                      &SoftbondModel<TANGENTIAL_OFF>::cohesionModel>;
-template struct Grant<CohesionMember<SoftbondStyle<TANGENTIAL_HISTORY>>,
-                      &SoftbondModel<TANGENTIAL_HISTORY>::cohesionModel>;
-template struct Grant<
-    GranularModelMember<SoftbondModel<TANGENTIAL_HISTORY_OBJECTIVE>>,
-    &LIGGGHTS::PairStyles::Granular<SoftbondModel<TANGENTIAL_HISTORY_OBJECTIVE>>::cmodel>;
-template struct Grant<CohesionMember<SoftbondStyle<TANGENTIAL_HISTORY_OBJECTIVE>>,
-                      &SoftbondModel<TANGENTIAL_HISTORY_OBJECTIVE>::cohesionModel>;
-}  // namespace access
 
 void register_styles(LAMMPS_NS::LAMMPS *lmp) {
   register_contact_models();

@@ -20,6 +20,13 @@ inline double shear_stress_Pa(double shear_force_N, double twist_moment_Nm, doub
   return std::abs(shear_force_N) / area_m2 + beta * std::abs(twist_moment_Nm) * radius_m / polar_m4;
 }
 
+// Largest normal stress of the section sigma = Fb_n/A + beta |Mb| Rbar/I [Pa], tension positive
+// (PFC's parallel-bond normal stress).
+inline double bond_normal_stress_Pa(double normal_force_N, double bend_moment_Nm, double area_m2,
+                                    double radius_m, double inertia_m4, double beta) {
+  return normal_force_N / area_m2 + beta * std::abs(bend_moment_Nm) * radius_m / inertia_m4;
+}
+
 // Shear strength [Pa] = tau_c - sigma tan(phi), sigma = min(Fb_n / A, sigma_c) tension
 // positive: the average normal stress without the moment term (PFC pbShearStrength, spec 5.2).
 // Tension lowers, compression raises the strength. tan_phi == 0 returns tau_c exactly

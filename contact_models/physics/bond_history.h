@@ -1,6 +1,9 @@
-// Per-contact bond history (spec section 4.1), laid out as the 18 doubles LIGGGHTS stores.
+// Per-bond history (doc/model.md, "Bond state"): the state a bond carries from step to step.
+// The bond store (bond_store.h) keeps each field as a column of its own; BondHistory is one
+// bond's row, the form the scalar law (bond_law.h) works on.
 #pragma once
 
+#include <cstddef>
 #include <cstring>
 
 #include "math_util.h"
@@ -27,7 +30,32 @@ struct BondHistory {
   double tau_c_Pa;           // this bond's shear strength (cohesion) [Pa]
   double dissipated_J;       // softening work dissipated so far [J]
 };
-static_assert(sizeof(BondHistory) == 18 * sizeof(double), "BondHistory must be 18 doubles");
+
+// Doubles of one bond's history; field k of BondHistory is double k of the row.
+constexpr int kBondHistoryDoubles = sizeof(BondHistory) / sizeof(double);
+static_assert(sizeof(BondHistory) == kBondHistoryDoubles * sizeof(double),
+              "BondHistory must be plain doubles without padding");
+
+// Column index of the BondHistory member at offset_bytes (bond_store.h).
+constexpr int history_field(std::size_t offset_bytes) {
+  return static_cast<int>(offset_bytes / sizeof(double));
+}
+
+// Column indices of the members; a 3-vector takes three consecutive columns (x, y, z).
+namespace field {
+constexpr int kState = history_field(offsetof(BondHistory, state));
+constexpr int kSoftened = history_field(offsetof(BondHistory, softened));
+constexpr int kRefDistance = history_field(offsetof(BondHistory, ref_distance_m));
+constexpr int kDeltaMax = history_field(offsetof(BondHistory, delta_max_m));
+constexpr int kPlastic = history_field(offsetof(BondHistory, plastic_m));
+constexpr int kShearForce = history_field(offsetof(BondHistory, shear_force_N));
+constexpr int kBendMoment = history_field(offsetof(BondHistory, bend_moment_Nm));
+constexpr int kTwistMoment = history_field(offsetof(BondHistory, twist_moment_Nm));
+constexpr int kNormalOld = history_field(offsetof(BondHistory, normal_old));
+constexpr int kSigmaC = history_field(offsetof(BondHistory, sigma_c_Pa));
+constexpr int kTauC = history_field(offsetof(BondHistory, tau_c_Pa));
+constexpr int kDissipated = history_field(offsetof(BondHistory, dissipated_J));
+}  // namespace field
 
 // Installs a bond at the current distance: forces and moments start at zero (spec section 3).
 inline void bond_install(BondHistory &h, double distance_m, const double normal[3],

@@ -76,6 +76,14 @@ inline double bond_normal_update_N(const BondConstants &c, BondHistory &h, doubl
   return force_N;
 }
 
+// Normal force of bond h at the stretch delta_n without changing its history [N]: the force the
+// step that left h there computed (output, energy sums).
+inline double bond_normal_force_now_N(const BondConstants &c, const BondHistory &h,
+                                      double delta_n_m, Unloading rule) {
+  NormalState s{h.delta_max_m, h.plastic_m, h.softened != 0.0};
+  return normal_bond_force_N(delta_n_m, bond_max_force_N(c, h), c.kn_N_per_m, c.chi, rule, s);
+}
+
 // Objective update of the stored in-plane vectors ('rotation exact|project').
 enum class FrameUpdate { Exact, Project };
 

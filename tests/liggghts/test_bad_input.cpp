@@ -197,14 +197,14 @@ TEST(BadInput, UnknownPairStyleKeywordStopsBeforeFirstStepNamingKeywordAndAccept
 
 TEST(BadInput, InstallGapAboveRangeStopsBeforeFirstStepNamingKeywordValueAndRange) {
   expect_rejected_before_first_step(
-      bad_input({{"install", "gap 0.1"}}),
-      {"fix softbond/install", "gap = 0.1", "accepted range [0, 0.04]"});
+      bad_input({{"install", "gap 1.5"}}),
+      {"fix softbond/install", "gap = 1.5", "accepted range [0, 1]"});
 }
 
 TEST(BadInput, NegativeInstallGapStopsBeforeFirstStepNamingKeywordValueAndRange) {
   expect_rejected_before_first_step(
       bad_input({{"install", "gap -0.01"}}),
-      {"fix softbond/install", "gap = -0.01", "accepted range [0, 0.04]"});
+      {"fix softbond/install", "gap = -0.01", "accepted range [0, 1]"});
 }
 
 TEST(BadInput, UnknownInstallKeywordStopsBeforeFirstStepNamingKeywordAndAcceptedKeywords) {
@@ -245,9 +245,9 @@ TEST(BadInput, InstallingZeroBondsStopsNamingTheReasonAndTheSmallestGap) {
 }
 
 TEST(BadInput, InstallingZeroBondsWithNoPairInRangeSaysSo) {
-  // 1.9 mm spheres 2 mm apart lie outside the neighbour cutoff.
-  expect_stopped_in_setup(bad_input({{"atomprops", "set atom * diameter 0.0019 density 2630"}}),
-                          {"installed 0 bonds", "no pair of the group is within the neighbour"});
+  // 0.9 mm spheres 2 mm apart: farther than twice the search reach 2 Rmax (1 + gap/2).
+  expect_stopped_in_setup(bad_input({{"atomprops", "set atom * diameter 0.0009 density 2630"}}),
+                          {"installed 0 bonds", "no two atoms of the group are within"});
 }
 
 TEST(BadInput, AllowNoneYesAcceptsZeroBonds) {

@@ -136,8 +136,9 @@ TEST(BondedBlock, PullRecordsTheSameCracksExactlyOnceOnOneAndTwoRanks) {
 }
 
 TEST(BondedBlock, CompressionBreaksTheSameBondsAtTheSameStepsOnOneAndTwoRanks) {
-  // In compression the bonded neighbours touch, so the specialised loop computes their bond
-  // and then runs the contact models, also for pairs whose j is a ghost atom on 2 ranks.
+  // In compression the bonded neighbours touch: the bond store computes their bond and
+  // LIGGGHTS's pair loop their point contact and friction, also for pairs whose partner is a
+  // ghost atom on 2 ranks (its bond loads return to the owner by reverse communication).
   const auto [one, two] =
       on_one_and_two_ranks({{"mode", "pull"}, {"steps", "10000"}, {"v", "-0.2"}});
   const auto c1 = cracks_of(one), c2 = cracks_of(two);
@@ -173,33 +174,29 @@ TEST(BondedBlock, RestartMidRunNeitherLosesNorRepeatsCracksAndKeepsForces) {
   }
 }
 
-TEST(BondedBlock, SpecialisedPairLoopMatchesTheGenericContactChainInCompressionAndTension) {
-  // fix softbond/energy (-var generic 1) sends every pass through LIGGGHTS's generic contact
-  // chain; without it the specialised loop computes every bond itself. Compression makes the
-  // bonded neighbours touch (bond, point contact and friction spring in one pair), tension
-  // opens them (bond only). Both must break the same bonds at the same steps.
-  for (const char *v : {"-0.2", "0.2"}) {
-    const Vars fast = {{"mode", "pull"}, {"steps", "10000"}, {"v", v}};
-    Vars generic = fast;
-    generic.push_back({"generic", "1"});
-    const SceneRun a = block(fast), b = block(generic);
-    const auto ca = cracks_of(a), cb = cracks_of(b);
-    ASSERT_GT(ca.size(), 5u) << "v = " << v << ": some bonds must break";
-    EXPECT_EQ(ca, cb) << "v = " << v << ": same cracks at the same steps";
-    const auto fa = read_table(a.file("pull.txt")), fb = read_table(b.file("pull.txt"));
-    ASSERT_EQ(fa.size(), fb.size());
-    bool differs = false;  // the paths sum in another order: identical output = same path
-    for (size_t k = 0; k < fa.size(); ++k) differs = differs || fa[k][1] != fb[k][1];
-    EXPECT_TRUE(differs) << "v = " << v << ": bitwise equal runs, so the specialised loop did "
-                         << "not run (a fast_pass() condition?)";
+// The pinned tables of tests/liggghts/data/block-pull-reference (README.md there): the bond
+// store breaks the same bonds at the same steps in the same modes as the implementation in
+// LIGGGHTS's contact history did, in compression (bonded neighbours touch: bond, point contact
+// and friction spring on one pair) and in tension (bonds only), with the same platen force.
+TEST(BondedBlock, PullBreaksTheSameBondsAtTheSameStepsAsTheReferenceInCompressionAndTension) {
+  const std::string ref = std::string(SOFTBOND_REPO_DIR) + "/tests/liggghts/data/block-pull-reference/";
+  for (const char *name : {"compression", "tension"}) {
+    const char *v = std::string(name) == "tension" ? "0.2" : "-0.2";
+    const SceneRun run = block({{"mode", "pull"}, {"steps", "10000"}, {"v", v}});
+    const auto expected = read_cracks(ref + name + "-cracks.csv");
+    ASSERT_GT(expected.size(), 5u) << name;
+    EXPECT_EQ(cracks_of(run), expected) << name << ": same cracks at the same steps";
+    const auto fa = read_table(ref + name + "-pull.txt"), fb = read_table(run.file("pull.txt"));
+    ASSERT_EQ(fa.size(), fb.size()) << name;
     for (size_t k = 0; k < fa.size(); ++k) {
-      // The two paths add a pair's bond, contact and friction forces to the atoms in another
-      // order, so they differ by round-off (~1e-16 relative per step), which the failing
-      // block amplifies. Measured over these 10,000 steps: at most 5.1e-7 N (compression,
-      // forces up to 6.0e4 N) and 1.3e-5 N (tension, up to 1.4e4 N); 1e-3 N is about 80x
-      // that and still 1e-7 of the force, far below any missing or doubled force term.
-      EXPECT_NEAR(fa[k][1], fb[k][1], 1e-3) << "v = " << v << ", step " << fa[k][0];
-      EXPECT_EQ(fa[k][3], fb[k][3]) << "v = " << v << ": intact bonds, step " << fa[k][0];
+      ASSERT_EQ(fa[k][0], fb[k][0]);
+      // The two implementations add the bond, contact and friction forces of a pair to the
+      // atoms in another order, so they differ by round-off (~1e-16 relative per step), which
+      // the failing block amplifies. Measured over these 10,000 steps: at most 4.7e-7 N
+      // (compression, forces up to 6.0e4 N) and 2.0e-5 N (tension, up to 1.4e4 N); 1e-3 N is
+      // 50x that and still 1e-7 of the force, far below any missing or doubled force term.
+      EXPECT_NEAR(fa[k][1], fb[k][1], 1e-3) << name << ", step " << fa[k][0];
+      EXPECT_EQ(fa[k][3], fb[k][3]) << name << ": intact bonds, step " << fa[k][0];
     }
   }
 }

@@ -13,8 +13,8 @@
 
 namespace {
 
-using softbond::BondBatch;
 using softbond::kBatchLanes;
+namespace field = softbond::field;
 
 // One random bond: two spheres near contact, moving and spinning, with a loaded history.
 struct Pair {
@@ -108,33 +108,43 @@ softbond::BondKinematics kinematics(const Pair &p) {
   return k;
 }
 
-void fill_lane(BondBatch &b, int l, const Pair &p) {
+// One batch: the lanes a store fix gathers and the store's history columns of 8 bonds.
+struct Batch {
+  softbond::BondLanes lanes{};
+  softbond::BondStore store;
+  double hist(int k, int l) const { return store.value(k, l); }
+};
+
+// Lane l of b (lanes are filled in order 0, 1, ...): kinematics and constants into the lanes,
+// the history as bond l of the store.
+void fill_lane(Batch &b, int l, const Pair &p) {
+  softbond::BondLanes &lanes = b.lanes;
   double rsq = 0.0;
   for (int a = 0; a < 3; ++a) {
-    b.d_m[a][l] = p.x2[a] - p.x1[a];
-    rsq += b.d_m[a][l] * b.d_m[a][l];
-    b.v1[a][l] = p.v1[a];
-    b.v2[a][l] = p.v2[a];
-    b.w1[a][l] = p.w1[a];
-    b.w2[a][l] = p.w2[a];
-    b.shear_force_N[a][l] = p.h.shear_force_N[a];
-    b.bend_moment_Nm[a][l] = p.h.bend_moment_Nm[a];
-    b.normal_old[a][l] = p.h.normal_old[a];
+    lanes.d_m[a][l] = p.x2[a] - p.x1[a];
+    rsq += lanes.d_m[a][l] * lanes.d_m[a][l];
+    lanes.v1[a][l] = p.v1[a];
+    lanes.v2[a][l] = p.v2[a];
+    lanes.w1[a][l] = p.w1[a];
+    lanes.w2[a][l] = p.w2[a];
   }
-  b.rsq_m2[l] = rsq;
-  b.r1_m[l] = p.r1;
-  b.r2_m[l] = p.r2;
-  b.modulus_Pa[l] = p.modulus;
-  b.inv_kappa[l] = p.inv_kappa;
-  b.lambda[l] = p.lambda;
-  b.beta[l] = p.beta;
-  b.chi[l] = p.chi;
-  b.tan_phi[l] = p.tan_phi;
-  b.ref_distance_m[l] = p.h.ref_distance_m;
-  b.delta_max_m[l] = p.h.delta_max_m;
-  b.twist_moment_Nm[l] = p.h.twist_moment_Nm;
-  b.sigma_c_Pa[l] = p.h.sigma_c_Pa;
-  b.tau_c_Pa[l] = p.h.tau_c_Pa;
+  lanes.rsq_m2[l] = rsq;
+  lanes.r1_m[l] = p.r1;
+  lanes.r2_m[l] = p.r2;
+  lanes.modulus_Pa[l] = p.modulus;
+  lanes.inv_kappa[l] = p.inv_kappa;
+  lanes.lambda[l] = p.lambda;
+  lanes.beta[l] = p.beta;
+  lanes.chi[l] = p.chi;
+  lanes.tan_phi[l] = p.tan_phi;
+  ASSERT_EQ(b.store.append(1 + 2 * l, 2 + 2 * l, p.h), l);
+}
+
+template <bool Moments, bool Shear, bool Soft, bool Coulomb,
+          softbond::FrameUpdate Update = softbond::FrameUpdate::Exact>
+void run_batch(Batch &b) {
+  softbond::bond_batch_elastic_step<Moments, Shear, Soft, Coulomb, Update>(
+      b.lanes, softbond::bond_columns(b.store, 0), kDt_s);
 }
 
 // Largest |a - b| over a 3-vector, relative to |b| (or to scale_floor when |b| is smaller).
@@ -144,7 +154,7 @@ double rel_diff3(const double a[3], const double b[3], double scale_floor) {
   return d / std::max(norm(b), scale_floor);
 }
 
-double lane3(const BondBatch::Lanes<double> (&v)[3], int l, int a) { return v[a][l]; }
+double lane3(const softbond::BondLanes::Lanes<double> (&v)[3], int l, int a) { return v[a][l]; }
 
 // Round-off bound. The two evaluations differ where the compiler fuses a multiply and an add,
 // and the test's kinematics take the distance from positions, the batch from |x2 - x1|^2; both
@@ -159,12 +169,12 @@ void expect_lanes_match_scalar(unsigned seed) {
   int elastic_lanes = 0;
   for (int trial = 0; trial < 50; ++trial) {
     Pair pairs[kBatchLanes];
-    BondBatch b{};
+    Batch b;
     for (int l = 0; l < kBatchLanes; ++l) {
       pairs[l] = random_pair(g, Coulomb);
       fill_lane(b, l, pairs[l]);
     }
-    softbond::bond_batch_elastic_step<Moments, Shear, Soft, Coulomb, Update>(b, kDt_s);
+    run_batch<Moments, Shear, Soft, Coulomb, Update>(b);
     for (int l = 0; l < kBatchLanes; ++l) {
       const Pair &p = pairs[l];
       softbond::BondHistory h = p.h;
@@ -174,29 +184,29 @@ void expect_lanes_match_scalar(unsigned seed) {
       const softbond::BondForces f = softbond::bond_step<Moments, Shear, Soft, Coulomb, Update>(
           c, h, kinematics(p), softbond::Unloading::Secant);
       ASSERT_EQ(f.broke, softbond::BondBreak::None) << "the generator makes elastic bonds";
-      ASSERT_EQ(b.elastic[l], 1) << "trial " << trial << " lane " << l;
+      ASSERT_EQ(b.lanes.elastic[l], 1) << "trial " << trial << " lane " << l;
       ++elastic_lanes;
-      const double f2[3] = {lane3(b.force_on_2_N, l, 0), lane3(b.force_on_2_N, l, 1),
-                            lane3(b.force_on_2_N, l, 2)};
+      const double f2[3] = {lane3(b.lanes.force_on_2_N, l, 0), lane3(b.lanes.force_on_2_N, l, 1),
+                            lane3(b.lanes.force_on_2_N, l, 2)};
       EXPECT_LT(rel_diff3(f2, f.force_on_2_N, 1e-300), kRoundOff);
-      const double fs[3] = {lane3(b.shear_force_N, l, 0), lane3(b.shear_force_N, l, 1),
-                            lane3(b.shear_force_N, l, 2)};
+      const double fs[3] = {b.hist(field::kShearForce + 0, l), b.hist(field::kShearForce + 1, l),
+                            b.hist(field::kShearForce + 2, l)};
       EXPECT_LT(rel_diff3(fs, h.shear_force_N, 1e-9), kRoundOff);
-      const double mb[3] = {lane3(b.bend_moment_Nm, l, 0), lane3(b.bend_moment_Nm, l, 1),
-                            lane3(b.bend_moment_Nm, l, 2)};
+      const double mb[3] = {b.hist(field::kBendMoment + 0, l), b.hist(field::kBendMoment + 1, l),
+                            b.hist(field::kBendMoment + 2, l)};
       EXPECT_LT(rel_diff3(mb, h.bend_moment_Nm, 1e-12), kRoundOff);
-      const double no[3] = {lane3(b.normal_old, l, 0), lane3(b.normal_old, l, 1),
-                            lane3(b.normal_old, l, 2)};
+      const double no[3] = {b.hist(field::kNormalOld + 0, l), b.hist(field::kNormalOld + 1, l),
+                            b.hist(field::kNormalOld + 2, l)};
       EXPECT_LT(rel_diff3(no, h.normal_old, 1.0), kRoundOff);
-      EXPECT_NEAR(b.twist_moment_Nm[l], h.twist_moment_Nm,
+      EXPECT_NEAR(b.hist(field::kTwistMoment, l), h.twist_moment_Nm,
                   kRoundOff * (1e-12 + std::fabs(h.twist_moment_Nm)));
-      EXPECT_NEAR(b.delta_max_m[l], h.delta_max_m, kRoundOff * (1e-12 + h.delta_max_m));
+      EXPECT_NEAR(b.hist(field::kDeltaMax, l), h.delta_max_m, kRoundOff * (1e-12 + h.delta_max_m));
       // Torques: T2 = (x_c - x2) x F2 + M, T1 = (x_c - x1) x (-F2) - M, from the scalar forces.
-      const double dist = std::sqrt(b.rsq_m2[l]);
+      const double dist = std::sqrt(b.lanes.rsq_m2[l]);
       const double gap = dist - p.r1 - p.r2;
       double n[3], c1[3], c2[3], t1[3], t2[3], f1[3];
       for (int a = 0; a < 3; ++a) {
-        n[a] = b.d_m[a][l] / dist;
+        n[a] = b.lanes.d_m[a][l] / dist;
         c1[a] = (p.r1 + 0.5 * gap) * n[a];
         c2[a] = -(p.r2 + 0.5 * gap) * n[a];
         f1[a] = -f.force_on_2_N[a];
@@ -207,10 +217,10 @@ void expect_lanes_match_scalar(unsigned seed) {
         t2[a] += f.moment_Nm[a];
         t1[a] -= f.moment_Nm[a];
       }
-      const double bt1[3] = {lane3(b.torque_1_Nm, l, 0), lane3(b.torque_1_Nm, l, 1),
-                             lane3(b.torque_1_Nm, l, 2)};
-      const double bt2[3] = {lane3(b.torque_2_Nm, l, 0), lane3(b.torque_2_Nm, l, 1),
-                             lane3(b.torque_2_Nm, l, 2)};
+      const double bt1[3] = {lane3(b.lanes.torque_1_Nm, l, 0), lane3(b.lanes.torque_1_Nm, l, 1),
+                             lane3(b.lanes.torque_1_Nm, l, 2)};
+      const double bt2[3] = {lane3(b.lanes.torque_2_Nm, l, 0), lane3(b.lanes.torque_2_Nm, l, 1),
+                             lane3(b.lanes.torque_2_Nm, l, 2)};
       EXPECT_LT(rel_diff3(bt1, t1, 1e-12), kRoundOff);
       EXPECT_LT(rel_diff3(bt2, t2, 1e-12), kRoundOff);
     }
@@ -234,7 +244,7 @@ TEST(BondBatch, ElasticLanesAgreeWithTheScalarBondStepInEveryVariant) {
 TEST(BondBatch, LanesLeavingTheElasticCaseAreFlaggedAndKeepTheirHistory) {
   std::mt19937_64 g(7);
   Pair pairs[kBatchLanes];
-  BondBatch b{};
+  Batch b;
   for (int l = 0; l < kBatchLanes; ++l) pairs[l] = random_pair(g, false);
   auto stretch_to = [](Pair &p, double delta) {
     const double d = p.h.ref_distance_m + delta;
@@ -280,16 +290,16 @@ TEST(BondBatch, LanesLeavingTheElasticCaseAreFlaggedAndKeepTheirHistory) {
     for (int a = 0; a < 3; ++a) p.h.normal_old[a] = -n[a] / ln;
   }
   for (int l = 0; l < kBatchLanes; ++l) fill_lane(b, l, pairs[l]);
-  const BondBatch before = b;
-  softbond::bond_batch_elastic_step<true, true, true, false>(b, kDt_s);
+  const Batch before = b;
+  run_batch<true, true, true, false>(b);
   for (int l = 0; l < 5; ++l) {
-    EXPECT_EQ(b.elastic[l], 0) << "lane " << l;
-    EXPECT_EQ(b.delta_max_m[l], before.delta_max_m[l]);
-    EXPECT_EQ(b.twist_moment_Nm[l], before.twist_moment_Nm[l]);
+    EXPECT_EQ(b.lanes.elastic[l], 0) << "lane " << l;
+    EXPECT_EQ(b.hist(field::kDeltaMax, l), before.hist(field::kDeltaMax, l));
+    EXPECT_EQ(b.hist(field::kTwistMoment, l), before.hist(field::kTwistMoment, l));
     for (int a = 0; a < 3; ++a) {
-      EXPECT_EQ(b.shear_force_N[a][l], before.shear_force_N[a][l]);
-      EXPECT_EQ(b.bend_moment_Nm[a][l], before.bend_moment_Nm[a][l]);
-      EXPECT_EQ(b.normal_old[a][l], before.normal_old[a][l]);
+      EXPECT_EQ(b.hist(field::kShearForce + a, l), before.hist(field::kShearForce + a, l));
+      EXPECT_EQ(b.hist(field::kBendMoment + a, l), before.hist(field::kBendMoment + a, l));
+      EXPECT_EQ(b.hist(field::kNormalOld + a, l), before.hist(field::kNormalOld + a, l));
     }
   }
   // The scalar law confirms each flagged lane leaves the elastic case: softens or breaks.
@@ -299,8 +309,8 @@ TEST(BondBatch, LanesLeavingTheElasticCaseAreFlaggedAndKeepTheirHistory) {
         constants(pairs[l]), h, kinematics(pairs[l]), softbond::Unloading::Secant);
     EXPECT_TRUE(f.broke != softbond::BondBreak::None || h.softened != 0.0) << "lane " << l;
   }
-  for (int l = 5; l < kBatchLanes; ++l) EXPECT_EQ(b.elastic[l], 1) << "lane " << l;
-  EXPECT_NE(b.shear_force_N[0][5], before.shear_force_N[0][5]);
+  for (int l = 5; l < kBatchLanes; ++l) EXPECT_EQ(b.lanes.elastic[l], 1) << "lane " << l;
+  EXPECT_NE(b.hist(field::kShearForce + 0, 5), before.hist(field::kShearForce + 0, 5));
 }
 
 // The limits of the other variants: a brittle bond (softening off) past delta1 = delta_c, the
@@ -334,28 +344,27 @@ TEST(BondBatch, BrittleCoulombAndProjectedLanesPastTheirLimitsAreFlagged) {
   pairs[1].tan_phi = 0.5;
   set_shear_stress(pairs[1], pairs[1].h.tau_c_Pa - 0.2 * pairs[1].h.sigma_c_Pa);
   // lane 1 alone is above its Coulomb strength tau_c - 0.45 sigma_c, below tau_c
-  BondBatch b{};
+  Batch b;
   for (int l = 0; l < kBatchLanes; ++l) fill_lane(b, l, pairs[l]);
-  const BondBatch before = b;
-  softbond::bond_batch_elastic_step<true, true, false, true>(b, kDt_s);
+  const Batch before = b;
+  run_batch<true, true, false, true>(b);
   for (int l = 0; l < 2; ++l) {
-    EXPECT_EQ(b.elastic[l], 0) << "lane " << l;
-    for (int a = 0; a < 3; ++a) EXPECT_EQ(b.shear_force_N[a][l], before.shear_force_N[a][l]);
+    EXPECT_EQ(b.lanes.elastic[l], 0) << "lane " << l;
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(b.hist(field::kShearForce + a, l), before.hist(field::kShearForce + a, l));
     softbond::BondHistory h = pairs[l].h;
     const softbond::BondForces f = softbond::bond_step<true, true, false, true>(
         constants(pairs[l]), h, kinematics(pairs[l]), softbond::Unloading::Secant);
     EXPECT_EQ(f.broke, l == 0 ? softbond::BondBreak::Tensile : softbond::BondBreak::Shear);
   }
-  for (int l = 2; l < kBatchLanes; ++l) EXPECT_EQ(b.elastic[l], 1) << "lane " << l;
+  for (int l = 2; l < kBatchLanes; ++l) EXPECT_EQ(b.lanes.elastic[l], 1) << "lane " << l;
 
   // Projected rotation: a shear break at |Fs| / A = 1.5 tau_c.
   Pair p = random_pair(g, false);
   set_shear_stress(p, 1.5 * p.h.tau_c_Pa);
-  BondBatch bp{};
+  Batch bp;
   for (int l = 0; l < kBatchLanes; ++l) fill_lane(bp, l, l == 0 ? p : pairs[l]);
-  softbond::bond_batch_elastic_step<true, true, true, false, softbond::FrameUpdate::Project>(bp,
-                                                                                             kDt_s);
-  EXPECT_EQ(bp.elastic[0], 0);
+  run_batch<true, true, true, false, softbond::FrameUpdate::Project>(bp);
+  EXPECT_EQ(bp.lanes.elastic[0], 0);
   softbond::BondHistory h = p.h;
   EXPECT_EQ((softbond::bond_step<true, true, true, false, softbond::FrameUpdate::Project>(
                  constants(p), h, kinematics(p), softbond::Unloading::Secant)

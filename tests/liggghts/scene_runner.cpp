@@ -68,6 +68,16 @@ static SceneRun run_in(const std::string &dir, const std::string &scene, const V
   return run;
 }
 
+std::string sibling_dir(const SceneRun &from, const std::string &suffix) {
+  const std::string dir = from.dir + suffix;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto &e : fs::directory_iterator(from.dir))
+    if (e.path().extension() == ".in" || e.path().filename() == "block.data")
+      fs::copy(e.path(), dir + "/" + e.path().filename().string());
+  return dir;
+}
+
 std::string read_text(const std::string &path) {
   std::ifstream in(path);
   std::stringstream s;

@@ -45,6 +45,10 @@ std::vector<Crack> read_cracks(const std::string &path);
 SceneRun run_scene_in(const std::string &dir, const std::string &scene, const Vars &vars,
                       int nprocs = 1);
 
+// A fresh directory named from's directory + suffix, holding from's scenes (*.in) and its
+// block.data, for another run of the same block (e.g. on another MPI layout).
+std::string sibling_dir(const SceneRun &from, const std::string &suffix);
+
 // Thermo block lines (from the "Step" header to "Loop time") of a log.
 std::vector<std::string> thermo_lines(const std::string &log_text);
 

@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
-#include <filesystem>
 #include <regex>
 #include <set>
 #include <tuple>
@@ -31,6 +30,7 @@ using softbond_test::read_text;
 using softbond_test::run_scene;
 using softbond_test::run_scene_in;
 using softbond_test::SceneRun;
+using softbond_test::sibling_dir;
 using softbond_test::Vars;
 
 namespace {
@@ -53,17 +53,6 @@ double printed_critical_step(const std::string &screen) {
   std::smatch m;
   const std::regex re("critical time step ([0-9.eE+-]+) s");
   return std::regex_search(screen, m, re) ? std::stod(m[1]) : -1.0;
-}
-
-// A copy of the directory of `from` (scenes and block.data) for another run.
-std::string sibling_dir(const SceneRun &from, const std::string &suffix) {
-  const std::string dir = from.dir + suffix;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  for (const auto &e : std::filesystem::directory_iterator(from.dir))
-    if (e.path().extension() == ".in" || e.path().filename() == "block.data")
-      std::filesystem::copy(e.path(), dir + "/" + e.path().filename().string());
-  return dir;
 }
 
 // The block run with `vars` on 1 and on 2 ranks. create_atoms numbers atoms by MPI layout, so

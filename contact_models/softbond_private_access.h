@@ -1,9 +1,11 @@
-// Access to three private LIGGGHTS members that an extension outside the
-// source tree needs (liggghts-extension-notes.md): Modify::fix_map (to
-// register fix styles), Settings::settings (to name the style in the
-// "unknown keyword" error), Thermo::lostflag (thermo_modify lost, for fix
-// softbond/guard).  Uses the standard explicit-instantiation rule
-// that lets a template argument name a private member.
+// Access to the private LIGGGHTS members that an extension outside the
+// source tree needs (doc/ARCHITECTURE.md, "Access to LIGGGHTS internals"):
+// Modify::fix_map (to register fix styles), Settings::settings (to name the
+// style in the "unknown keyword" error), Thermo::lostflag (thermo_modify
+// lost, for fix softbond/guard), Output::restart_flag and next_restart (the
+// steps of periodic restart files, for the bond store).  Uses the standard
+// explicit-instantiation rule that lets a template argument name a private
+// member.
 #ifndef SOFTBOND_PRIVATE_ACCESS_H
 #define SOFTBOND_PRIVATE_ACCESS_H
 
@@ -11,6 +13,7 @@
 #include <string>
 
 #include "modify.h"
+#include "output.h"
 #include "settings.h"
 #include "thermo.h"
 
@@ -39,12 +42,24 @@ struct ThermoLostFlag {
   friend type member_of(ThermoLostFlag);
 };
 
+struct OutputRestartFlag {
+  using type = bool LAMMPS_NS::Output::*;
+  friend type member_of(OutputRestartFlag);
+};
+
+struct OutputNextRestart {
+  using type = LAMMPS_NS::bigint LAMMPS_NS::Output::*;
+  friend type member_of(OutputNextRestart);
+};
+
 // Defined in src/private_access.cpp, the one translation unit that
 // instantiates the grants.
 std::map<std::string, FixCreatorFn> &fix_map(LAMMPS_NS::Modify &modify);
 std::map<std::string, ::Setting *> &settings_map(::Settings &settings);
 // thermo_modify lost: 0 ignore, 1 warn, 2 error (LIGGGHTS thermo.cpp enum).
 int thermo_lost_flag(LAMMPS_NS::Thermo &thermo);
+// The step of the next periodic restart file ('restart N'), or -1 if none is written.
+LAMMPS_NS::bigint next_periodic_restart(LAMMPS_NS::Output &output);
 
 }  // namespace access
 }  // namespace softbond

@@ -14,6 +14,7 @@
 #include "modify.h"
 #include "output.h"
 #include "physics/bond_strength_rng.h"
+#include "softbond_private_access.h"
 #include "update.h"
 
 namespace softbond {
@@ -664,6 +665,18 @@ void FixSoftbondBonds::setup(int) { fill_local_array(); }
 
 void FixSoftbondBonds::end_of_step() {
   if (update->ntimestep == output->next_dump_any) fill_local_array();
+  if (update->ntimestep == access::next_periodic_restart(*output)) store_contact_history();
+}
+
+// LIGGGHTS writes the friction history of touching pairs into restart files from per-atom
+// arrays that FixContactHistory fills from the neighbour lists in pre_exchange. The
+// write_restart command calls it first; the periodic files of 'restart N' are written without
+// it, so they would hold the friction history of the last neighbour-list rebuild. Filling the
+// arrays here, just before such a file is written, changes nothing else: the pair loop keeps
+// using the neighbour lists, and the next rebuild fills the arrays again.
+void FixSoftbondBonds::store_contact_history() {
+  for (int f = 0; f < modify->nfix; ++f)
+    if (std::strcmp(modify->fix[f]->style, "contacthistory") == 0) modify->fix[f]->pre_exchange();
 }
 
 // One row per intact bond: id1, id2, state, softened, damage, Fb_n [N], |Fb_s| [N], |Mb| [N m],

@@ -126,6 +126,7 @@ class FixSoftbondBonds : public LAMMPS_NS::Fix {
   void add_bond_stiffness();
   BondSegment segment(int b) const;
   void fill_local_array();
+  void store_contact_history();
   void require_ready(const char *what) const;
   bool try_bond(int i, int j, double gap_factor, uint64_t seed, double *min_gap_ratio);
   double bond_reach_m() const;

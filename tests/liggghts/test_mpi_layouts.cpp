@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <ostream>
 #include <regex>
 #include <set>
@@ -200,10 +202,7 @@ std::pair<SceneRun, SceneRun> on_one_rank_and_on(const SceneRun &made, const Gri
 
 // A pull uninterrupted on `first`, and the same pull stopped at step `split` on `first`
 // (block.restart, by write_restart after the run) and continued from the restart file on
-// `next`. Periodic files (restart N, -var rstevery) are not used: on this build a run
-// continued from one departs from the uninterrupted run at once (0.4 % of the platen force
-// 100 steps on), most likely because LIGGGHTS writes them without the pre_exchange that
-// stores the current contact history with the atoms, which write_restart does.
+// `next`.
 struct RestartedPull {
   SceneRun whole, stopped, continued;
   long split = 0;
@@ -222,6 +221,37 @@ RestartedPull restart_on(const Grid &first, const Grid &next, const Vars &geomet
       run_scene_in(p.stopped.dir, "block_continue_on_grid.in",
                    Vars{{"steps", std::to_string(rest)}, {"v", value_of(load, "v")}} + next.vars(),
                    next.ranks());
+  expect_ran_on(p.continued, next);
+  return p;
+}
+
+// The same with a periodic restart file (restart N, -var rstevery): the first run goes on past
+// `split` writing block_<split>.restart on the way, and the continuation starts from that file
+// in a directory of its own holding the rows of pull.txt up to `split`, as a killed run would
+// have left them.
+RestartedPull periodic_restart_on(const Grid &first, const Grid &next, const Vars &load,
+                                  long split) {
+  const SceneRun made = make_block({});
+  RestartedPull p;
+  p.split = split;
+  p.whole = run_on(made, first, load, "-whole");
+  p.stopped = run_on(made, first, load + Vars{{"rstevery", std::to_string(split)}}, "-periodic");
+  const std::string dir = sibling_dir(p.stopped, "-continued");
+  const std::string file = "block_" + std::to_string(split) + ".restart";
+  std::filesystem::copy(p.stopped.file(file), dir + "/" + file);
+  std::ofstream rows(dir + "/pull.txt");
+  for (const auto &r : pull_rows(p.stopped)) {
+    if (r[kStep] > split) break;
+    for (size_t c = 0; c < r.size(); ++c) rows << (c ? " " : "") << softbond_test::num(r[c]);
+    rows << "\n";
+  }
+  rows.close();
+  const long rest = std::stol(value_of(load, "steps")) - split;
+  p.continued = run_scene_in(dir, "block_continue_on_grid.in",
+                             Vars{{"steps", std::to_string(rest)}, {"v", value_of(load, "v")},
+                                  {"restartfile", file}} +
+                                 next.vars(),
+                             next.ranks());
   expect_ran_on(p.continued, next);
   return p;
 }
@@ -314,6 +344,20 @@ INSTANTIATE_TEST_SUITE_P(MpiLayouts, DriftingBlockOnProcessorGrid,
 TEST_P(RestartFromTwoRanks, ContinuesOnThisGridWithTheCracksAndBondCountsOfTheUninterruptedRun) {
   // Stopped at step 2000, with 76 of the 409 cracks recorded.
   expect_continues_the_uninterrupted_run(restart_on(Grid{1, 1, 2}, GetParam(), {}, kTension, 2000));
+}
+
+// LIGGGHTS writes a periodic file without storing the friction history of the touching pairs
+// with their atoms first; the bond store does that at the end of such a step.
+TEST(RestartFromTwoRanks, PeriodicRestartFileContinuesTheRunAsAWriteRestartFileDoes) {
+  const RestartedPull p = periodic_restart_on(Grid{1, 1, 2}, Grid{2, 1, 1}, kTension, 2000);
+  expect_continues_the_uninterrupted_run(p);
+  // Friction history of the last neighbour-list rebuild instead of the restart step's moves the
+  // platen force by up to 8.3e-4 N in the 600 steps after the restart (measured); with the
+  // current history the difference is round-off, 1.3e-8 N. 1e-5 N lies between them.
+  const auto a = pull_rows(p.whole), b = pull_rows(p.continued);
+  for (size_t k = 0; k < a.size() && k < b.size(); ++k)
+    if (a[k][kStep] > p.split)
+      EXPECT_NEAR(a[k][kTopForce], b[k][kTopForce], 1e-5) << "step " << a[k][kStep];
 }
 
 // Fewer ranks (1), more ranks on a 1-D (1x1x4), a 2-D (2x2x1) and a 3-D grid (2x2x2).

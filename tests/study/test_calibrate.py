@@ -33,10 +33,12 @@ class CalibrationOnATinySpecimen(unittest.TestCase):
 
     def test_refuses_an_unreachable_target_with_the_range_seen(self):
         out = temp_dir("calibrate-unreachable-")
-        rc, text = run_driver(DRIVER, ["--E", "15e9", "--nu", "0.49", "--scale", "tiny",
-                                       "--budget", "6", "--out", out])
+        # The tiny specimen reaches nu = 0.487-0.498 at the bound kappa = 10 (measured, the
+        # spread is its run-to-run scatter), so 0.5 within 0.1 % lies beyond the bound.
+        rc, text = run_driver(DRIVER, ["--E", "15e9", "--nu", "0.5", "--tol", "0.001",
+                                       "--scale", "tiny", "--budget", "6", "--out", out])
         self.assertEqual(rc, 3, text)
-        self.assertIn("target nu = 0.49 cannot be reached", text)
+        self.assertIn("target nu = 0.5 cannot be reached", text)
         self.assertIn("kappa is at its bound 10", text)
 
     def test_bad_arguments_stop_before_any_run(self):

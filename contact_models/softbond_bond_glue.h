@@ -44,10 +44,11 @@ constexpr const char *kCohesionStyle = "cohesion softbond";
 // A friction spring restarts from zero when its contact opens, as a bonded pair's does when the
 // bond breaks and the particles part. LIGGGHTS's tangential models zero their history in
 // surfacesClose, which the pair loop calls only for pairs within contactDistanceFactor x
-// (R1 + R2). A band of 1 % is more than any pair opens in one step (that would take
-// 0.01 (R1 + R2)/dt of relative speed, 200 m/s for 2 mm spheres at dt = 1e-7 s), so every
-// opening contact passes through it [-].
-constexpr double kFrictionResetBand = 1.01;
+// (R1 + R2). A band of 0.1 % is more than any pair opens in one step (that would take
+// 0.001 (R1 + R2)/dt of relative speed, 20 m/s for 2 mm spheres at dt = 1e-7 s, far above the
+// speeds of a laboratory test), so every opening contact passes through it [-]. A wider band
+// would only call LIGGGHTS's surfacesClose for more pairs.
+constexpr double kFrictionResetBand = 1.001;
 constexpr double kDegToRad = kPi / 180.0;  // [rad/deg]
 
 // Per type pair bond parameters, connected from fix property/global.

@@ -244,38 +244,37 @@ void FixSoftbondBonds::step(double dt_s) {
     for (int l = 0; l < count; ++l) {
       const int b = first + l;
       if (lanes_.elastic[l])
-        add_loads(b, {batch_detail::lane(lanes_.force_on_2_N, l),
-                      batch_detail::lane(lanes_.torque_1_Nm, l),
-                      batch_detail::lane(lanes_.torque_2_Nm, l)});
+        add_lane_loads(b, l);
       else if (store_.value(field::kState, b) == kStateBonded)
         scalar_step<Index>(b, dt_s);
     }
   }
 }
 
-// The particles of bonds first .. first + count - 1 into the lanes; the rest at rest.
+// The particles of bonds first .. first + count - 1 into the lanes; the rest at rest. The
+// per-atom arrays are read through their contiguous storage (x[0] + 3 i).
 template <int Index>
 void FixSoftbondBonds::gather(int first, int count) {
   constexpr bool moments = variant_bit(Index, 4), softening = variant_bit(Index, 2);
   constexpr bool coulomb = variant_bit(Index, 1);
-  double **x = atom->x, **v = atom->v, **w = atom->omega;
+  const double *x = atom->x[0], *v = atom->v[0], *w = atom->omega[0];
   const double *radius = atom->radius;
   const int *type = atom->type;
   BondLanes &b = lanes_;
   for (int l = 0; l < count; ++l) {
     const Pair &p = pairs_[first + l];
-    const int i = p.i1, j = p.i2;
+    const int i = 3 * p.i1, j = 3 * p.i2;
     for (int a = 0; a < 3; ++a) {
-      b.d_m[a][l] = x[j][a] - x[i][a];
-      b.v1[a][l] = v[i][a];
-      b.v2[a][l] = v[j][a];
-      b.w1[a][l] = w[i][a];
-      b.w2[a][l] = w[j][a];
+      b.d_m[a][l] = x[j + a] - x[i + a];
+      b.v1[a][l] = v[i + a];
+      b.v2[a][l] = v[j + a];
+      b.w1[a][l] = w[i + a];
+      b.w2[a][l] = w[j + a];
     }
     b.rsq_m2[l] = b.d_m[0][l] * b.d_m[0][l] + b.d_m[1][l] * b.d_m[1][l] + b.d_m[2][l] * b.d_m[2][l];
-    b.r1_m[l] = radius[i];
-    b.r2_m[l] = radius[j];
-    const BondPairParams &q = config_.pair(type[i], type[j]);
+    b.r1_m[l] = radius[p.i1];
+    b.r2_m[l] = radius[p.i2];
+    const BondPairParams &q = config_.pair(type[p.i1], type[p.i2]);
     b.modulus_Pa[l] = q.modulus_Pa;
     b.inv_kappa[l] = q.inv_stiffness_ratio;
     b.lambda[l] = q.radius_multiplier;
@@ -314,6 +313,22 @@ void FixSoftbondBonds::scalar_step(int b, double dt_s) {
     add_loads(b, pair_loads(m, vec3(out.force_on_2_N), vec3(out.moment_Nm)));
   else
     record_break(b, m, c, h, out);
+}
+
+// The loads of lane l (bond b) on its owner and its partner, from the lanes directly.
+void FixSoftbondBonds::add_lane_loads(int b, int l) {
+  const Pair &p = pairs_[b];
+  const int nlocal = atom->nlocal;
+  double *f1 = atom->f[0] + 3 * p.i1, *t1 = atom->torque[0] + 3 * p.i1;
+  double *f2 = p.i2 < nlocal ? atom->f[0] + 3 * p.i2 : &ghost_sums_[6 * (p.i2 - nlocal)];
+  double *t2 = p.i2 < nlocal ? atom->torque[0] + 3 * p.i2 : f2 + 3;
+  const BondLanes &L = lanes_;
+  for (int a = 0; a < 3; ++a) {
+    f1[a] -= L.force_on_2_N[a][l];
+    f2[a] += L.force_on_2_N[a][l];
+    t1[a] += L.torque_1_Nm[a][l];
+    t2[a] += L.torque_2_Nm[a][l];
+  }
 }
 
 // The loads of bond b on its owner and its partner (a ghost's go back to its owner later).

@@ -119,6 +119,7 @@ class FixSoftbondBonds : public LAMMPS_NS::Fix {
   void scalar_step(int b, double dt_s);
   PairMotion motion(int b, double dt_s) const;
   void add_loads(int b, const PairLoads &loads);
+  void add_lane_loads(int b, int l);
   void record_break(int b, const PairMotion &m, const BondConstants &c, const BondHistory &h,
                     const BondForces &out);
   void return_ghost_sums(int width);

@@ -118,29 +118,6 @@ inline Vec3 project(const Vec3 &v, const Vec3 &m, const Vec3 &n) {
   return scale(new2 > 0.0 ? rescale : 0.0, p);
 }
 
-// The exact rotation's quaternion q = q_spin q_tilt, q_tilt = (1 + c, n_old x n) unnormalised
-// (frame_rotation.h), and whether the series it uses covers the step.
-struct Turn {
-  Vec3 u;
-  double w, k;
-  bool ok;
-};
-inline Turn exact_turn(const Vec3 &n_old, const Vec3 &n, double spin) {
-  const double c = dot(n_old, n);
-  const Vec3 tu = cross(n_old, n);
-  const double tw = 1.0 + c;
-  const double phi = 0.5 * spin, p2 = phi * phi;
-  constexpr double k24 = 1.0 / 24.0, k6 = 1.0 / 6.0, k120 = 1.0 / 120.0;
-  const double ch = 1.0 - 0.5 * p2 + p2 * p2 * k24;
-  const double sh = phi * (1.0 - p2 * k6 + p2 * p2 * k120);
-  const Vec3 su = scale(sh, n), sxt = cross(su, tu);
-  const double qw = ch * tw - dot(su, tu);
-  const Vec3 qu = {ch * tu.x + tw * su.x + sxt.x, ch * tu.y + tw * su.y + sxt.y,
-                   ch * tu.z + tw * su.z + sxt.z};
-  const bool ok = (c > -1.0 + 1e-12) & (std::fabs(phi) < 1e-3);
-  return {qu, qw, 1.0 / tw, ok};
-}
-
 }  // namespace batch_detail
 
 // The elastic bond_step<Moments, ShearFailure, Softening, Coulomb, Update>() of every lane of
@@ -151,10 +128,16 @@ inline void bond_batch_elastic_step(BondLanes &b, const BondColumns &h, double d
   using namespace batch_detail;
 #pragma omp simd
   for (int l = 0; l < kBatchLanes; ++l) {
+    // The pair frame of pair_motion(), piece by piece.
     const double r1 = b.r1_m[l], r2 = b.r2_m[l];
-    const PairMotion m = pair_motion(lane(b.d_m, l), b.rsq_m2[l], r1, r2, lane(b.v1, l),
-                                     lane(b.v2, l), lane(b.w1, l), lane(b.w2, l), dt_s);
-    const Vec3 n = m.normal;
+    const double dist = std::sqrt(b.rsq_m2[l]);
+    const Vec3 n = scale(1.0 / dist, lane(b.d_m, l));
+    const double arm1 = contact_arm_m(dist, r1, r2), arm2 = contact_arm_m(dist, r2, r1);
+    const Vec3 w1 = lane(b.w1, l), w2 = lane(b.w2, l);
+    const Vec3 dshear =
+        contact_shear_increment_m(n, arm1, arm2, lane(b.v1, l), lane(b.v2, l), w1, w2, dt_s);
+    const Vec3 dtheta = relative_rotation_rad(w1, w2, dt_s);
+    const double spin = contact_spin_rad(n, w1, w2, dt_s);
     // Section and stiffnesses (bond_section.h). The store fix gathers beta, chi and tan(phi)
     // only for the variants that use them; otherwise beta multiplies zeros (theta, Mt), and
     // chi and tan(phi) are not read.
@@ -163,15 +146,29 @@ inline void bond_batch_elastic_step(BondLanes &b, const BondColumns &h, double d
                                                     Softening ? b.chi[l] : 0.0, b.tan_phi[l]);
     const double area = k.area_m2, kn = k.kn_N_per_m, ks = k.ks_N_per_m;
     const double kb = k.bend_Nm_per_rad, kt = k.twist_Nm_per_rad;
+    // Objective rotation: q = q_spin q_tilt, q_tilt = (1 + c, n_old x n) unnormalised
+    // (frame_rotation.h), written out here: GCC does not vectorize the lanes around a function
+    // that returns the quaternion as a struct.
     const Vec3 n_old = lane(h.normal_old, l);
-    const Turn q = exact_turn(n_old, n, m.spin_rad);
-    const bool rotation_ok = Update == FrameUpdate::Project || q.ok;
-    const Vec3 phi_mean = scale(0.5 * m.spin_rad, plus(n_old, n));
+    const double c = dot(n_old, n);
+    const Vec3 tu = cross(n_old, n);
+    const double tw = 1.0 + c, k_rot = 1.0 / tw;
+    const double phi = 0.5 * spin, p2 = phi * phi;
+    constexpr double k24 = 1.0 / 24.0, k6 = 1.0 / 6.0, k120 = 1.0 / 120.0;
+    const double ch = 1.0 - 0.5 * p2 + p2 * p2 * k24;
+    const double sh = phi * (1.0 - p2 * k6 + p2 * p2 * k120);
+    const Vec3 su = scale(sh, n), sxt = cross(su, tu);
+    const double qw = ch * tw - dot(su, tu);
+    const Vec3 qu = {ch * tu.x + tw * su.x + sxt.x, ch * tu.y + tw * su.y + sxt.y,
+                     ch * tu.z + tw * su.z + sxt.z};
+    const bool rotation_ok =
+        Update == FrameUpdate::Project || ((c > -1.0 + 1e-12) & (std::fabs(phi) < 1e-3));
+    const Vec3 phi_mean = scale(phi, {n_old.x + n.x, n_old.y + n.y, n_old.z + n.z});
     const auto turn = [&](const Vec3 &v) {
-      return Update == FrameUpdate::Exact ? rotate(v, q.u, q.w, q.k, n) : project(v, phi_mean, n);
+      return Update == FrameUpdate::Exact ? rotate(v, qu, qw, k_rot, n) : project(v, phi_mean, n);
     };
     // Normal component on the elastic branch (Ma & Huang Fig. 1): F = k_l delta_n.
-    const double delta_n = m.distance_m - h.ref_distance_m[l];
+    const double delta_n = dist - h.ref_distance_m[l];
     const double f_max = h.sigma_c_Pa[l] * area;
     const bool intact = (h.state[l] == kStateBonded) & (h.softened[l] == 0.0);
     const bool on_elastic_branch = (kn > 0.0) & (delta_n <= softening_peak_stretch_m(f_max, kn));
@@ -179,12 +176,12 @@ inline void bond_batch_elastic_step(BondLanes &b, const BondColumns &h, double d
     const double dmax = h.delta_max_m[l];
     const double delta_max = (delta_n >= 0.0) & (delta_n >= dmax) ? delta_n : dmax;
     // Shear, twisting and bending springs on the rotated history.
-    const Vec3 fs = in_plane_spring(turn(lane(h.shear_force_N, l)), ks, m.dshear_m, n);
+    const Vec3 fs = in_plane_spring(turn(lane(h.shear_force_N, l)), ks, dshear, n);
     Vec3 mb = {0.0, 0.0, 0.0};
     double mt = 0.0;
     if (Moments) {
-      mt = h.twist_moment_Nm[l] - kt * dot(m.dtheta_rad, n);
-      mb = in_plane_spring(turn(lane(h.bend_moment_Nm, l)), kb, m.dtheta_rad, n);
+      mt = h.twist_moment_Nm[l] - kt * dot(dtheta, n);
+      mb = in_plane_spring(turn(lane(h.bend_moment_Nm, l)), kb, dtheta, n);
     }
     // Eq. 1 and Eq. 2 must both stay unmet.
     const double theta_any = std::sqrt(dot(mb, mb)) / kb;  // no branch: the lanes run together
@@ -204,19 +201,19 @@ inline void bond_batch_elastic_step(BondLanes &b, const BondColumns &h, double d
     b.elastic[l] = elastic;
     // History of an elastic lane; the others keep theirs.
     const auto keep = [elastic](double updated, double old) { return elastic ? updated : old; };
-    const auto keep3 = [&](const Vec3 &updated, const Vec3 &old) {
-      return Vec3{keep(updated.x, old.x), keep(updated.y, old.y), keep(updated.z, old.z)};
-    };
     h.delta_max_m[l] = keep(delta_max, dmax);
     h.twist_moment_Nm[l] = keep(mt, h.twist_moment_Nm[l]);
-    set_lane(h.shear_force_N, l, keep3(fs, lane(h.shear_force_N, l)));
-    set_lane(h.bend_moment_Nm, l, keep3(mb, lane(h.bend_moment_Nm, l)));
-    set_lane(h.normal_old, l, keep3(n, n_old));
+    const Vec3 fs_old = lane(h.shear_force_N, l), mb_old = lane(h.bend_moment_Nm, l);
+    set_lane(h.shear_force_N, l,
+             {keep(fs.x, fs_old.x), keep(fs.y, fs_old.y), keep(fs.z, fs_old.z)});
+    set_lane(h.bend_moment_Nm, l,
+             {keep(mb.x, mb_old.x), keep(mb.y, mb_old.y), keep(mb.z, mb_old.z)});
+    set_lane(h.normal_old, l, {keep(n.x, n_old.x), keep(n.y, n_old.y), keep(n.z, n_old.z)});
     // Forces and moments on 2, torques about the particle centres.
-    const PairLoads loads = pair_loads(m, axpy(-force_n, n, fs), axpy(mt, n, mb));
-    set_lane(b.force_on_2_N, l, loads.force_on_2_N);
-    set_lane(b.torque_1_Nm, l, loads.torque_1_Nm);
-    set_lane(b.torque_2_Nm, l, loads.torque_2_Nm);
+    const Vec3 f2 = axpy(-force_n, n, fs), moment = axpy(mt, n, mb);
+    set_lane(b.force_on_2_N, l, f2);
+    set_lane(b.torque_1_Nm, l, torque_on_1_Nm(n, arm1, f2, moment));
+    set_lane(b.torque_2_Nm, l, torque_on_2_Nm(n, arm2, f2, moment));
   }
 }
 

@@ -33,6 +33,36 @@ inline Vec3 scale(double s, const Vec3 &a) { return {s * a.x, s * a.y, s * a.z};
 inline Vec3 minus(const Vec3 &a, const Vec3 &b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline Vec3 plus(const Vec3 &a, const Vec3 &b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
 
+// The pieces of the pair frame, each a small function: the batched step calls them in every
+// lane (GCC does not vectorize a lane loop that holds a PairMotion), pair_motion() assembles
+// them for the scalar step.
+
+// Surface gap split evenly: |x_c - x1| = R1 + g/2 [m] (arm of particle 1; swap the radii for 2).
+inline double contact_arm_m(double distance_m, double r_own_m, double r_other_m) {
+  return r_own_m + 0.5 * (distance_m - r_own_m - r_other_m);
+}
+
+// Tangential displacement of 2 relative to 1 at x_c in one step [m]: v_c = (v2 + w2 x (x_c - x2))
+// - (v1 + w1 x (x_c - x1)) without its normal part, times dt.
+inline Vec3 contact_shear_increment_m(const Vec3 &n, double arm1_m, double arm2_m, const Vec3 &v1,
+                                      const Vec3 &v2, const Vec3 &w1, const Vec3 &w2, double dt) {
+  const Vec3 w1n = cross(w1, n), w2n = cross(w2, n);
+  const Vec3 dv = {(v2.x - arm2_m * w2n.x) - (v1.x + arm1_m * w1n.x),
+                   (v2.y - arm2_m * w2n.y) - (v1.y + arm1_m * w1n.y),
+                   (v2.z - arm2_m * w2n.z) - (v1.z + arm1_m * w1n.z)};
+  return scale(dt, axpy(-dot(dv, n), n, dv));
+}
+
+// (w2 - w1) dt [rad].
+inline Vec3 relative_rotation_rad(const Vec3 &w1, const Vec3 &w2, double dt) {
+  return scale(dt, minus(w2, w1));
+}
+
+// ((w1 + w2)/2 . n) dt, the spin of the contact plane in one step [rad].
+inline double contact_spin_rad(const Vec3 &n, const Vec3 &w1, const Vec3 &w2, double dt) {
+  return 0.5 * dot(plus(w1, w2), n) * dt;
+}
+
 // Geometry of the pair now and its motion over one step of dt.
 struct PairMotion {
   Vec3 normal;         // n [-], unit
@@ -51,23 +81,27 @@ inline PairMotion pair_motion(const Vec3 &d, double rsq, double r1, double r2, c
   PairMotion m;
   m.distance_m = std::sqrt(rsq);
   m.normal = scale(1.0 / m.distance_m, d);
-  const double half_gap = 0.5 * (m.distance_m - r1 - r2);
-  m.arm1_m = r1 + half_gap;
-  m.arm2_m = r2 + half_gap;
-  // v_c = (v2 + w2 x (x_c - x2)) - (v1 + w1 x (x_c - x1)), tangential part.
-  const Vec3 w1n = cross(w1, m.normal), w2n = cross(w2, m.normal);
-  const Vec3 dv = {(v2.x - m.arm2_m * w2n.x) - (v1.x + m.arm1_m * w1n.x),
-                   (v2.y - m.arm2_m * w2n.y) - (v1.y + m.arm1_m * w1n.y),
-                   (v2.z - m.arm2_m * w2n.z) - (v1.z + m.arm1_m * w1n.z)};
-  const double dvn = dot(dv, m.normal);
-  m.dshear_m = scale(dt, axpy(-dvn, m.normal, dv));
-  m.dtheta_rad = scale(dt, minus(w2, w1));
-  m.spin_rad = 0.5 * dot(plus(w1, w2), m.normal) * dt;
+  m.arm1_m = contact_arm_m(m.distance_m, r1, r2);
+  m.arm2_m = contact_arm_m(m.distance_m, r2, r1);
+  m.dshear_m = contact_shear_increment_m(m.normal, m.arm1_m, m.arm2_m, v1, v2, w1, w2, dt);
+  m.dtheta_rad = relative_rotation_rad(w1, w2, dt);
+  m.spin_rad = contact_spin_rad(m.normal, w1, w2, dt);
   return m;
 }
 
-// Force on particle 2 and the torques about both centres from a bond force F2 on 2 and a bond
-// moment M on 2: F1 = -F2, T2 = (x_c - x2) x F2 + M, T1 = (x_c - x1) x F1 - M.
+// Torques about the particle centres from a bond force F2 on particle 2 and a bond moment M on
+// 2, both at x_c: T1 = (x_c - x1) x F1 - M = -arm1 n x F2 - M (F1 = -F2), T2 = (x_c - x2) x F2 + M
+// = -arm2 n x F2 + M [N m].
+inline Vec3 torque_on_1_Nm(const Vec3 &n, double arm1_m, const Vec3 &force_on_2_N,
+                           const Vec3 &moment_on_2_Nm) {
+  return minus(scale(-arm1_m, cross(n, force_on_2_N)), moment_on_2_Nm);
+}
+inline Vec3 torque_on_2_Nm(const Vec3 &n, double arm2_m, const Vec3 &force_on_2_N,
+                           const Vec3 &moment_on_2_Nm) {
+  return plus(scale(-arm2_m, cross(n, force_on_2_N)), moment_on_2_Nm);
+}
+
+// The loads on both particles.
 struct PairLoads {
   Vec3 force_on_2_N;  // F2 [N]
   Vec3 torque_1_Nm;   // T1 [N m]
@@ -76,9 +110,8 @@ struct PairLoads {
 
 inline PairLoads pair_loads(const PairMotion &m, const Vec3 &force_on_2_N,
                             const Vec3 &moment_on_2_Nm) {
-  const Vec3 nxf = cross(m.normal, force_on_2_N);
-  return {force_on_2_N, minus(scale(-m.arm1_m, nxf), moment_on_2_Nm),
-          plus(scale(-m.arm2_m, nxf), moment_on_2_Nm)};
+  return {force_on_2_N, torque_on_1_Nm(m.normal, m.arm1_m, force_on_2_N, moment_on_2_Nm),
+          torque_on_2_Nm(m.normal, m.arm2_m, force_on_2_N, moment_on_2_Nm)};
 }
 
 }  // namespace softbond

@@ -185,6 +185,30 @@ TEST(TwoParticleBond, BreakStepIsTheSameOnTwoRanksWithThePairCrossingTheBoundary
   EXPECT_NE(two.screen.find("2 by 1 by 1"), std::string::npos) << two.screen.substr(0, 2000);
 }
 
+// Itasca's own examples bond grains across gaps of about 12 % of their mean radius. Such a
+// bond measures its stretch from the installed distance 2R + g and its stiffness from the
+// radii (L = R1 + R2), so the pull follows the same envelope; the gap is wider than the
+// neighbour skin (1e-4 m), so the bond does not depend on LIGGGHTS's neighbour list. On 2 ranks
+// the pair drifts across the boundary and breaks at the same step.
+TEST(TwoParticleBond, PairBondedAcrossTwelvePercentOfTheMeanRadiusFollowsTheEnvelope) {
+  const double gap = 0.12 * R;
+  Vars vars = {{"motion", "pull"}, {"steps", "12000"}, {"every", "1"},
+               {"gap0", softbond_test::num(gap)}, {"install", "gap 0.13"},
+               {"shift", "-0.003"}, {"drift", "3"}};
+  const SceneRun one = two_particle(vars, 1);
+  EXPECT_NE(one.screen.find("installed 1 bonds"), std::string::npos) << one.screen;
+  const auto rows = read_table(one.file("motion.txt"));
+  ASSERT_GT(rows.size(), 10000u);
+  double max_err = 0.0;
+  for (const auto &r : rows) max_err = std::max(max_err, std::fabs(-r[kFx] - envelope(r[kDist] - 2 * R - gap)));
+  // 1e-6 F_max as for the touching pair: the printed distance carries 15 digits.
+  EXPECT_LT(max_err, 1e-6 * Fmax);
+  vars.insert(vars.end(), {{"px", "2"}, {"py", "1"}, {"pz", "1"}});
+  const SceneRun two = two_particle(vars, 2);
+  EXPECT_GT(first_zero_step(rows), 0);
+  EXPECT_EQ(first_zero_step(rows), first_zero_step(read_table(two.file("motion.txt"))));
+}
+
 TEST(TwoParticleBond, PairThatTouchesOnlyAfterInstallationGetsNoBond) {
   // 1 um apart at installation (tolerance 1e-6 (R1+R2)/2 = 1 nm), then pushed
   // 1 um into overlap and pulled back: only the point contact acts.

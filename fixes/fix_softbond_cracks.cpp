@@ -24,7 +24,7 @@
 #include "error.h"
 #include "fix_args.h"
 #include "output.h"
-#include "physics/bending_share.h"
+#include "softbond_crack_schema.h"
 #include "update.h"
 
 namespace softbond {
@@ -64,53 +64,18 @@ class PvdSeries {
 namespace {
 
 constexpr const char *kStyle = "fix softbond/cracks";
-constexpr int kPacked = 25;      // doubles per packed BreakEvent
-constexpr int kRestartHead = 6;  // doubles before the events in the restart record
+// A BreakEvent travels between ranks and into restart files as its bytes, in doubles.
+constexpr int kPacked = (sizeof(BreakEvent) + sizeof(double) - 1) / sizeof(double);
+constexpr int kRestartHead = 7;  // doubles before the events in the restart record
 
 void pack(const BreakEvent &e, double *b) {
-  const double v[kPacked] = {double(e.step),
-                             e.time_s,
-                             double(e.id1),
-                             double(e.id2),
-                             double(e.mode),
-                             e.position_m[0],
-                             e.position_m[1],
-                             e.position_m[2],
-                             e.normal[0],
-                             e.normal[1],
-                             e.normal[2],
-                             e.radius_m,
-                             e.info.normal_force_N,
-                             e.info.shear_force_N,
-                             e.info.bend_moment_Nm,
-                             e.info.twist_moment_Nm,
-                             e.info.delta_n_m,
-                             e.info.theta_rad,
-                             double(e.info.softened),
-                             e.info.released_J,
-                             e.info.dissipated_J,
-                             e.sigma_c_Pa,
-                             e.tau_c_Pa,
-                             double(e.info.both_criteria),
-                             0};
-  std::memcpy(b, v, sizeof(v));
+  b[kPacked - 1] = 0.0;
+  std::memcpy(b, &e, sizeof(BreakEvent));
 }
 
 BreakEvent unpack(const double *b) {
-  BreakEvent e{};
-  e.step = static_cast<int64_t>(b[0]);
-  e.time_s = b[1];
-  e.id1 = static_cast<int>(b[2]);
-  e.id2 = static_cast<int>(b[3]);
-  e.mode = static_cast<int>(b[4]);
-  for (int a = 0; a < 3; ++a) {
-    e.position_m[a] = b[5 + a];
-    e.normal[a] = b[8 + a];
-  }
-  e.radius_m = b[11];
-  e.sigma_c_Pa = b[21];
-  e.tau_c_Pa = b[22];
-  e.info = {b[12], b[13], b[14], b[15], b[16], b[17], b[18] != 0.0, b[19], b[20], b[23] != 0.0};
+  BreakEvent e;
+  std::memcpy(&e, b, sizeof(BreakEvent));
   return e;
 }
 
@@ -139,26 +104,43 @@ bool event_order(const BreakEvent &a, const BreakEvent &b) {
   return a.id2 < b.id2;
 }
 
-constexpr const char *kHeader =
-    "step,time_s,id1,id2,mode,x_m,y_m,z_m,nx,ny,nz,radius_m,fn_N,fs_N,mb_Nm,mt_Nm,"
-    "delta_n_m,theta_rad,softened,released_J,dissipated_J,sigma_c_Pa,tau_c_Pa,"
-    "both_criteria,bending_share\n";
+// The CSV header and rows, from the crack schema (softbond_crack_schema.h).
+std::string csv_header() {
+  std::string h;
+  for (const CrackColumn &c : kCrackColumns) h += std::string(h.empty() ? "" : ",") + c.name;
+  return h + "\n";
+}
 
-// One CSV row, newline included.
 std::string csv_row(const BreakEvent &e) {
-  char buf[640];
-  int n =
-      snprintf(buf, sizeof(buf), "%lld,%.12g,%d,%d,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,",
-               (long long)e.step, e.time_s, e.id1, e.id2, e.mode, e.position_m[0], e.position_m[1],
-               e.position_m[2], e.normal[0], e.normal[1], e.normal[2], e.radius_m);
-  snprintf(buf + n, sizeof(buf) - n,
-           "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%.12g,%.12g,%.12g,%.12g,%d,%.12g\n",
-           e.info.normal_force_N, e.info.shear_force_N, e.info.bend_moment_Nm,
-           e.info.twist_moment_Nm, e.info.delta_n_m, e.info.theta_rad, e.info.softened ? 1 : 0,
-           e.info.released_J, e.info.dissipated_J, e.sigma_c_Pa, e.tau_c_Pa,
-           e.info.both_criteria ? 1 : 0,
-           bending_share(e.info.delta_n_m, e.radius_m, e.info.theta_rad));
-  return buf;
+  std::string row;
+  char buf[64];
+  for (const CrackColumn &c : kCrackColumns) {
+    const double v = c.value(e);
+    if (c.kind == kInteger)
+      snprintf(buf, sizeof(buf), "%lld", static_cast<long long>(v));
+    else
+      snprintf(buf, sizeof(buf), "%.12g", v);
+    row += (row.empty() ? "" : ",") + std::string(buf);
+  }
+  return row + "\n";
+}
+
+// The point array of columns first .. end - 1 of the schema over the cracks.
+vtkSmartPointer<vtkDataArray> crack_array(const std::vector<BreakEvent> &cracks, size_t first,
+                                          size_t end) {
+  vtkSmartPointer<vtkDataArray> a;
+  if (kCrackColumns[first].kind == kInteger)
+    a = vtkSmartPointer<vtkIntArray>::New();
+  else
+    a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(kCrackColumns[first].vtk);
+  a->SetNumberOfComponents(static_cast<int>(end - first));
+  std::vector<double> tuple(end - first);
+  for (const BreakEvent &e : cracks) {
+    for (size_t k = first; k < end; ++k) tuple[k - first] = kCrackColumns[k].value(e);
+    a->InsertNextTuple(tuple.data());
+  }
+  return a;
 }
 
 }  // namespace
@@ -191,7 +173,7 @@ void FixSoftbondCracks::open_outputs() {
       if (!csv_)
         failed = "file '" + csv_path_ + "'", reason = std::strerror(errno);
       else if (!has_content)
-        fputs(kHeader, csv_), fflush(csv_);
+        fputs(csv_header().c_str(), csv_), fflush(csv_);
     }
     for (const std::string *prefix : {&vtk_prefix_, &bond_prefix_}) {
       if (prefix->empty() || !failed.empty()) continue;
@@ -338,37 +320,26 @@ void FixSoftbondCracks::write_csv(const std::vector<BreakEvent> &events) {
   fflush(csv_);
 }
 
+// One point per crack at x_c, with the schema's VTK arrays (columns of one array name are its
+// components; integer columns are Int32 arrays).
 void FixSoftbondCracks::write_crack_vtk() {
   if (comm->me != 0) return;
   auto points = vtkSmartPointer<vtkPoints>::New();
   auto verts = vtkSmartPointer<vtkCellArray>::New();
-  auto mode = vtkSmartPointer<vtkIntArray>::New();
-  auto normal = vtkSmartPointer<vtkDoubleArray>::New();
-  auto radius = vtkSmartPointer<vtkDoubleArray>::New();
-  auto step = vtkSmartPointer<vtkIntArray>::New();
-  auto energy = vtkSmartPointer<vtkDoubleArray>::New();
-  mode->SetName("mode");
-  normal->SetName("normal");
-  normal->SetNumberOfComponents(3);
-  radius->SetName("radius");
-  step->SetName("step");
-  energy->SetName("released_J");
   for (const auto &e : all_) {
     const vtkIdType id = points->InsertNextPoint(e.position_m);
     verts->InsertNextCell(1, &id);
-    mode->InsertNextValue(e.mode);
-    normal->InsertNextTuple(e.normal);
-    radius->InsertNextValue(e.radius_m);
-    step->InsertNextValue(static_cast<int>(e.step));
-    energy->InsertNextValue(e.info.released_J);
   }
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetVerts(verts);
-  for (vtkDataArray *a : {static_cast<vtkDataArray *>(mode), static_cast<vtkDataArray *>(normal),
-                          static_cast<vtkDataArray *>(radius), static_cast<vtkDataArray *>(step),
-                          static_cast<vtkDataArray *>(energy)})
-    poly->GetPointData()->AddArray(a);
+  for (size_t c = 0; c < kCrackColumns.size();) {
+    const std::string name = kCrackColumns[c].vtk;
+    size_t end = c + 1;
+    while (end < kCrackColumns.size() && name == kCrackColumns[end].vtk) ++end;
+    if (!name.empty()) poly->GetPointData()->AddArray(crack_array(all_, c, end));
+    c = end;
+  }
   auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
   writer->SetFileName(crack_series_->add(update->ntimestep, sim_time_s()).c_str());
   writer->SetInputData(poly);
@@ -494,14 +465,14 @@ double FixSoftbondCracks::compute_vector(int k) {
   }
 }
 
-// Restart record: {n_tensile, n_shear, step, time_s, n_ties, n_events,
+// Restart record: {n_tensile, n_shear, step, time_s, n_ties, n_events, kPacked,
 // events (kPacked doubles each)}.  Collective: write_restart runs on every
 // rank; only rank 0 writes.
 void FixSoftbondCracks::write_restart(FILE *fp) {
   collect();
   if (comm->me != 0) return;
-  std::vector<double> list = {n_tensile_,   n_shear_, double(update->ntimestep),
-                              sim_time_s(), n_ties_,  double(all_.size())};
+  std::vector<double> list = {n_tensile_, n_shear_,           double(update->ntimestep),
+                              sim_time_s(), n_ties_,  double(all_.size()), double(kPacked)};
   list.resize(kRestartHead + all_.size() * kPacked);
   for (size_t e = 0; e < all_.size(); ++e) pack(all_[e], &list[kRestartHead + e * kPacked]);
   const int size = static_cast<int>(list.size() * sizeof(double));
@@ -515,6 +486,10 @@ void FixSoftbondCracks::write_restart(FILE *fp) {
 // continues with them.
 void FixSoftbondCracks::restart(char *buf) {
   const double *list = reinterpret_cast<const double *>(buf);
+  if (list[6] != kPacked)
+    error->all(FLERR,
+               "fix softbond/cracks: the restart file's crack records were written by another "
+               "version of this fix; continue with the version that wrote it");
   n_tensile_ = list[0];
   n_shear_ = list[1];
   restart_step_ = list[2];
@@ -535,7 +510,7 @@ void FixSoftbondCracks::rewrite_csv() {
   FILE *out = fopen(tmp.c_str(), "w");
   bool ok = out != nullptr;
   if (ok) {
-    std::string text = kHeader;
+    std::string text = csv_header();
     for (const BreakEvent &e : all_) text += csv_row(e);
     ok = fwrite(text.data(), 1, text.size(), out) == text.size();
     ok = fclose(out) == 0 && ok;

@@ -8,6 +8,7 @@ import csv
 import json
 import math
 import os
+import re
 import warnings
 from dataclasses import dataclass
 
@@ -18,13 +19,45 @@ STRAIN = "strain_axial"
 STRESS = "stress_axial_pa"
 LATERAL = "strain_lateral"
 
-MODE_TENSILE = 1
-MODE_SHEAR = 2
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCHEMA_HEADER = os.path.join(REPO, "contact_models", "softbond_crack_schema.h")
+RECORDS_HEADER = os.path.join(REPO, "contact_models", "softbond_records.h")
 
-CRACK_COLUMNS = ("step", "time_s", "id1", "id2", "mode", "x_m", "y_m", "z_m",
-                 "nx", "ny", "nz", "radius_m", "fn_N", "fs_N", "mb_Nm", "mt_Nm",
-                 "delta_n_m", "theta_rad", "softened", "released_J",
-                 "dissipated_J")
+
+def crack_schema(path=SCHEMA_HEADER):
+    """The crack record's columns as fix softbond/cracks declares them: a list of dicts with
+    name, unit, meaning, kind ("Integer" or "Real") and vtk (its VTK point array, "" if none)."""
+    with open(path) as handle:
+        text = handle.read()
+    entry = re.compile(r'\{"(\w+)",\s*"([^"]*)",\s*"([^"]*)",\s*k(Integer|Real),\s*"([^"]*)"')
+    columns = [dict(zip(("name", "unit", "meaning", "kind", "vtk"), m.groups()))
+               for m in entry.finditer(text)]
+    if not columns:
+        raise ValueError(f"{path}: no crack columns found")
+    return columns
+
+
+def crack_mode(name, path=RECORDS_HEADER):
+    """The value of a CrackMode constant (kCrackTensile, kCrackShear) of softbond_records.h."""
+    with open(path) as handle:
+        m = re.search(r"\b%s\s*=\s*(\d+)" % name, handle.read())
+    if not m:
+        raise ValueError(f"{path}: no crack mode {name}")
+    return int(m.group(1))
+
+
+def crack_schema_markdown(columns=None):
+    """The column table of doc/fix_softbond_cracks.md, generated from the crack schema."""
+    rows = ["| column | meaning | unit |", "|--------|---------|------|"]
+    for c in columns or crack_schema():
+        meaning = c["meaning"].replace("|", "\\|")
+        rows.append("| `%s` | %s | %s |" % (c["name"], meaning, c["unit"].replace("-", "–")))
+    return "\n".join(rows) + "\n"
+
+
+MODE_TENSILE = crack_mode("kCrackTensile")
+MODE_SHEAR = crack_mode("kCrackShear")
+CRACK_COLUMNS = tuple(c["name"] for c in crack_schema())
 
 DEVIATOR = "stress_deviatoric_pa"
 LOAD = "load_n"

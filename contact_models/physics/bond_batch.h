@@ -49,6 +49,9 @@ struct alignas(64) BondLanes {
   Lanes<double> torque_1_Nm[3];   // (x_c - x1) x F1 - M on particle 1 [N m]
   Lanes<double> torque_2_Nm[3];   // (x_c - x2) x F2 + M on particle 2 [N m]
   Lanes<long long> elastic;       // 1: updated here; 0: history untouched, run bond_step()
+  // The history the step found, restored in the lanes that are not elastic.
+  Lanes<double> old_delta_max_m, old_twist_moment_Nm;
+  Lanes<double> old_shear_force_N[3], old_bend_moment_Nm[3], old_normal_old[3];
 
   // Lane l as a particle pair at rest: a unit bond (finite values for the padding lanes).
   void set_rest(int l) {
@@ -119,6 +122,20 @@ inline Vec3 project(const Vec3 &v, const Vec3 &m, const Vec3 &n) {
 }
 
 }  // namespace batch_detail
+
+// The history the batch found, back in every lane that is not elastic.
+inline void restore_inelastic_lanes(const BondLanes &b, const BondColumns &h) {
+  for (int l = 0; l < kBatchLanes; ++l) {
+    if (b.elastic[l]) continue;
+    h.delta_max_m[l] = b.old_delta_max_m[l];
+    h.twist_moment_Nm[l] = b.old_twist_moment_Nm[l];
+    for (int a = 0; a < 3; ++a) {
+      h.shear_force_N[a][l] = b.old_shear_force_N[a][l];
+      h.bend_moment_Nm[a][l] = b.old_bend_moment_Nm[a][l];
+      h.normal_old[a][l] = b.old_normal_old[a][l];
+    }
+  }
+}
 
 // The elastic bond_step<Moments, ShearFailure, Softening, Coulomb, Update>() of every lane of
 // lanes, on the history columns h. dt_s: time step [s] (0 in a run's set-up evaluation).
@@ -197,24 +214,27 @@ inline void bond_batch_elastic_step(BondLanes &b, const BondColumns &h, double d
                   : h.tau_c_Pa[l];
       shear = tau >= strength;
     }
-    const bool elastic = intact & rotation_ok & on_elastic_branch & !tensile & !shear;
-    b.elastic[l] = elastic;
-    // History of an elastic lane; the others keep theirs.
-    const auto keep = [elastic](double updated, double old) { return elastic ? updated : old; };
-    h.delta_max_m[l] = keep(delta_max, dmax);
-    h.twist_moment_Nm[l] = keep(mt, h.twist_moment_Nm[l]);
-    const Vec3 fs_old = lane(h.shear_force_N, l), mb_old = lane(h.bend_moment_Nm, l);
-    set_lane(h.shear_force_N, l,
-             {keep(fs.x, fs_old.x), keep(fs.y, fs_old.y), keep(fs.z, fs_old.z)});
-    set_lane(h.bend_moment_Nm, l,
-             {keep(mb.x, mb_old.x), keep(mb.y, mb_old.y), keep(mb.z, mb_old.z)});
-    set_lane(h.normal_old, l, {keep(n.x, n_old.x), keep(n.y, n_old.y), keep(n.z, n_old.z)});
+    b.elastic[l] = intact & rotation_ok & on_elastic_branch & !tensile & !shear;
+    // The updated history into every lane, the old one kept aside: plain stores, which the
+    // lanes write together (a select of old and new would become masked stores, slow on some
+    // CPUs); restore_inelastic_lanes() puts the old history back where the lane is not elastic.
+    b.old_delta_max_m[l] = dmax;
+    b.old_twist_moment_Nm[l] = h.twist_moment_Nm[l];
+    set_lane(b.old_shear_force_N, l, lane(h.shear_force_N, l));
+    set_lane(b.old_bend_moment_Nm, l, lane(h.bend_moment_Nm, l));
+    set_lane(b.old_normal_old, l, n_old);
+    h.delta_max_m[l] = delta_max;
+    h.twist_moment_Nm[l] = mt;
+    set_lane(h.shear_force_N, l, fs);
+    set_lane(h.bend_moment_Nm, l, mb);
+    set_lane(h.normal_old, l, n);
     // Forces and moments on 2, torques about the particle centres.
     const Vec3 f2 = axpy(-force_n, n, fs), moment = axpy(mt, n, mb);
     set_lane(b.force_on_2_N, l, f2);
     set_lane(b.torque_1_Nm, l, torque_on_1_Nm(n, arm1, f2, moment));
     set_lane(b.torque_2_Nm, l, torque_on_2_Nm(n, arm2, f2, moment));
   }
+  restore_inelastic_lanes(b, h);
 }
 
 }  // namespace softbond

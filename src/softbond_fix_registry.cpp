@@ -1,5 +1,6 @@
 #include "softbond_fix_registry.h"
 
+#include "fix_addtorque_atom.h"
 #include "fix_softbond_bonds.h"
 #include "fix_softbond_cracks.h"
 #include "fix_softbond_energy.h"
@@ -23,6 +24,7 @@ LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 
 void register_fix_styles(LAMMPS_NS::LAMMPS *lmp) {
   auto &map = access::fix_map(*lmp->modify);
+  map["addtorque/atom"] = &create_fix<FixAddTorqueAtom>;
   map["damping/local"] = &create_fix<FixDampingLocal>;
   map["softbond/bonds"] = &create_fix<FixSoftbondBonds>;
   map["softbond/install"] = &create_fix<FixSoftbondInstall>;

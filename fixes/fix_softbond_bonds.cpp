@@ -40,6 +40,16 @@ FixSoftbondBonds *FixSoftbondBonds::ensure(LAMMPS_NS::LAMMPS *lmp) {
   return find(lmp);
 }
 
+FixSoftbondBonds *FixSoftbondBonds::require(LAMMPS_NS::LAMMPS *lmp, const char *style) {
+  FixSoftbondBonds *store = find(lmp);
+  if (store && store->configured()) return store;
+  std::ostringstream s;
+  s << style << ": no pair style with 'cohesion softbond' is defined; define 'pair_style gran "
+    << "model pfc/linear ... cohesion softbond' before the run";
+  lmp->error->all(FLERR, s.str().c_str());
+  return nullptr;
+}
+
 FixSoftbondBonds::FixSoftbondBonds(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg)
     : Fix(lmp, narg, arg) {
   if (narg != 3 || std::strcmp(id, kId) != 0)

@@ -45,6 +45,9 @@ class FixSoftbondBonds : public LAMMPS_NS::Fix {
   static FixSoftbondBonds *find(LAMMPS_NS::LAMMPS *lmp);
   // The store of lmp, created if absent (needs the simulation box).
   static FixSoftbondBonds *ensure(LAMMPS_NS::LAMMPS *lmp);
+  // The store of lmp configured by a cohesion softbond model; else the run stops with an
+  // error naming the style that needs it (e.g. "fix softbond/cracks").
+  static FixSoftbondBonds *require(LAMMPS_NS::LAMMPS *lmp, const char *style);
 
   FixSoftbondBonds(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
   ~FixSoftbondBonds() override;

@@ -242,11 +242,7 @@ int FixSoftbondCracks::setmask() { return LAMMPS_NS::FixConst::END_OF_STEP; }
 
 // The bond store records breaks while a fix of this style exists (FixSoftbondBonds::init).
 void FixSoftbondCracks::init() {
-  store_ = FixSoftbondBonds::find(lmp);
-  if (!store_ || !store_->configured())
-    error->all(FLERR,
-               "fix softbond/cracks: no pair style with 'cohesion softbond' is defined; define "
-               "'pair_style gran model pfc/linear ... cohesion softbond' before the run");
+  store_ = FixSoftbondBonds::require(lmp, kStyle);
 }
 
 double FixSoftbondCracks::sim_time_s() const { return update->get_cur_time() + time_offset_s_; }

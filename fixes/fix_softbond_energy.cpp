@@ -26,11 +26,7 @@ FixSoftbondEnergy::FixSoftbondEnergy(LAMMPS_NS::LAMMPS *lmp, int narg, char **ar
 
 // The bond store sums the energies while a fix of this style exists (FixSoftbondBonds::init).
 void FixSoftbondEnergy::init() {
-  store_ = FixSoftbondBonds::find(lmp);
-  if (!store_ || !store_->configured())
-    error->all(FLERR,
-               "fix softbond/energy: no pair style with 'cohesion softbond' is defined; define "
-               "'pair_style gran model pfc/linear ... cohesion softbond' before the run");
+  store_ = FixSoftbondBonds::require(lmp, "fix softbond/energy");
 }
 
 double FixSoftbondEnergy::compute_vector(int k) {

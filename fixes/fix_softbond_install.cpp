@@ -20,15 +20,7 @@ namespace {
 constexpr const char *kStyle = "fix softbond/install";
 constexpr double kMaxGap = 1.0;  // largest gap factor: a gap of the mean radius [-]
 
-FixSoftbondBonds *store_of(LAMMPS_NS::LAMMPS *lmp) {
-  FixSoftbondBonds *store = FixSoftbondBonds::find(lmp);
-  if (!store || !store->configured())
-    lmp->error->all(FLERR,
-                    "fix softbond/install: no pair style with 'cohesion softbond' is defined; "
-                    "define 'pair_style gran model pfc/linear ... cohesion softbond' before the "
-                    "run that installs bonds");
-  return store;
-}
+FixSoftbondBonds *store_of(LAMMPS_NS::LAMMPS *lmp) { return FixSoftbondBonds::require(lmp, kStyle); }
 
 }  // namespace
 

@@ -244,6 +244,13 @@ TEST(BadInput, InstallingZeroBondsStopsNamingTheReasonAndTheSmallestGap) {
                            "smallest surface gap found is 0.0100503 (R1 + R2)/2", "allowNone yes"});
 }
 
+TEST(BadInput, InstallWithoutTheSoftbondPairStyleStopsNamingWhatToDefine) {
+  expect_rejected_before_first_step(
+      bad_input({{"cohesion", ""}, {"cracksfix", ""}}),
+      {"fix softbond/install: no pair style with 'cohesion softbond' is defined",
+       "pair_style gran model pfc/linear ... cohesion softbond"});
+}
+
 TEST(BadInput, InstallingZeroBondsWithNoPairInRangeSaysSo) {
   // 0.9 mm spheres 2 mm apart: farther than twice the search reach 2 Rmax (1 + gap/2).
   expect_stopped_in_setup(bad_input({{"atomprops", "set atom * diameter 0.0009 density 2630"}}),

@@ -254,7 +254,9 @@ void FixSoftbondBonds::step(double dt_s) {
     for (int l = 0; l < count; ++l) {
       const int b = first + l;
       if (lanes_.elastic[l])
-        add_lane_loads(b, l);
+        add_loads(b, {batch_detail::lane(lanes_.force_on_2_N, l),
+                      batch_detail::lane(lanes_.torque_1_Nm, l),
+                      batch_detail::lane(lanes_.torque_2_Nm, l)});
       else if (store_.value(field::kState, b) == kStateBonded)
         scalar_step<Index>(b, dt_s);
     }
@@ -295,6 +297,18 @@ void FixSoftbondBonds::gather(int first, int count) {
   for (int l = count; l < kBatchLanes; ++l) b.set_rest(l);
 }
 
+// Section and stiffnesses of bond b (the type pair's constants and the two radii).
+BondConstants FixSoftbondBonds::constants_of(int b) const {
+  const Pair &p = pairs_[b];
+  return config_.constants(atom->type[p.i1], atom->type[p.i2], atom->radius[p.i1],
+                           atom->radius[p.i2]);
+}
+
+// Neutral-plane stretch delta_n = d - d0 of bond b now [m].
+double FixSoftbondBonds::stretch_m(int b, const BondHistory &h) const {
+  return motion(b, 0.0).distance_m - h.ref_distance_m;
+}
+
 PairMotion FixSoftbondBonds::motion(int b, double dt_s) const {
   const Pair &p = pairs_[b];
   double **x = atom->x, **v = atom->v, **w = atom->omega;
@@ -306,7 +320,6 @@ PairMotion FixSoftbondBonds::motion(int b, double dt_s) const {
 
 template <int Index>
 void FixSoftbondBonds::scalar_step(int b, double dt_s) {
-  const Pair &p = pairs_[b];
   const PairMotion m = motion(b, dt_s);
   BondKinematics k;
   store3(m.normal, k.normal);
@@ -315,8 +328,7 @@ void FixSoftbondBonds::scalar_step(int b, double dt_s) {
   store3(m.dtheta_rad, k.dtheta_rad);
   k.spin_rad = m.spin_rad;
   BondHistory h = store_.history(b);
-  const BondConstants c = config_.constants(atom->type[p.i1], atom->type[p.i2],
-                                            atom->radius[p.i1], atom->radius[p.i2]);
+  const BondConstants c = constants_of(b);
   const BondForces out = variant_bond_step<Index>(c, h, k, config_.rule);
   store_.set_history(b, h);
   if (out.broke == BondBreak::None)
@@ -325,29 +337,14 @@ void FixSoftbondBonds::scalar_step(int b, double dt_s) {
     record_break(b, m, c, h, out);
 }
 
-// The loads of lane l (bond b) on its owner and its partner, from the lanes directly.
-void FixSoftbondBonds::add_lane_loads(int b, int l) {
+// The loads of bond b on its owner and its partner (a ghost's go back to its owner later),
+// through the atoms' contiguous arrays.
+void FixSoftbondBonds::add_loads(int b, const PairLoads &loads) {
   const Pair &p = pairs_[b];
   const int nlocal = atom->nlocal;
   double *f1 = atom->f[0] + 3 * p.i1, *t1 = atom->torque[0] + 3 * p.i1;
   double *f2 = p.i2 < nlocal ? atom->f[0] + 3 * p.i2 : &ghost_sums_[6 * (p.i2 - nlocal)];
   double *t2 = p.i2 < nlocal ? atom->torque[0] + 3 * p.i2 : f2 + 3;
-  const BondLanes &L = lanes_;
-  for (int a = 0; a < 3; ++a) {
-    f1[a] -= L.force_on_2_N[a][l];
-    f2[a] += L.force_on_2_N[a][l];
-    t1[a] += L.torque_1_Nm[a][l];
-    t2[a] += L.torque_2_Nm[a][l];
-  }
-}
-
-// The loads of bond b on its owner and its partner (a ghost's go back to its owner later).
-void FixSoftbondBonds::add_loads(int b, const PairLoads &loads) {
-  const Pair &p = pairs_[b];
-  double *f1 = atom->f[p.i1], *t1 = atom->torque[p.i1];
-  const int nlocal = atom->nlocal;
-  double *f2 = p.i2 < nlocal ? atom->f[p.i2] : &ghost_sums_[6 * (p.i2 - nlocal)];
-  double *t2 = p.i2 < nlocal ? atom->torque[p.i2] : f2 + 3;
   const Vec3 &f = loads.force_on_2_N;
   f1[0] -= f.x, f1[1] -= f.y, f1[2] -= f.z;
   f2[0] += f.x, f2[1] += f.y, f2[2] += f.z;
@@ -423,7 +420,7 @@ void FixSoftbondBonds::add_bond_stiffness() {
     if (store_.value(field::kState, b) != kStateBonded) continue;
     const Pair &p = pairs_[b];
     const double r1 = atom->radius[p.i1], r2 = atom->radius[p.i2];
-    const BondConstants c = config_.constants(atom->type[p.i1], atom->type[p.i2], r1, r2);
+    const BondConstants c = constants_of(b);
     const double kr = std::max(c.bend_Nm_per_rad, c.twist_Nm_per_rad);
     estimator_.add(p.i1, c.kn_N_per_m, kr + c.ks_N_per_m * r1 * r1);
     if (p.i2 < nlocal) {
@@ -441,11 +438,9 @@ void FixSoftbondBonds::add_bond_stiffness() {
 void FixSoftbondBonds::sum_energy_now() {
   for (int b = 0; b < store_.size(); ++b) {
     if (store_.value(field::kState, b) != kStateBonded) continue;
-    const Pair &p = pairs_[b];
     const BondHistory h = store_.history(b);
-    const BondConstants c = config_.constants(atom->type[p.i1], atom->type[p.i2],
-                                              atom->radius[p.i1], atom->radius[p.i2]);
-    const double delta_n = motion(b, 0.0).distance_m - h.ref_distance_m;
+    const BondConstants c = constants_of(b);
+    const double delta_n = stretch_m(b, h);
     const double force = bond_normal_force_now_N(c, h, delta_n, config_.rule);
     bond_energy_J_ += bond_elastic_energy_J(c, h, delta_n, force);
   }
@@ -472,9 +467,8 @@ std::vector<BondSegment> FixSoftbondBonds::segments() const {
 BondSegment FixSoftbondBonds::segment(int b) const {
   const Pair &p = pairs_[b];
   const BondHistory h = store_.history(b);
-  const BondConstants c = config_.constants(atom->type[p.i1], atom->type[p.i2],
-                                            atom->radius[p.i1], atom->radius[p.i2]);
-  const double delta_n = motion(b, 0.0).distance_m - h.ref_distance_m;
+  const BondConstants c = constants_of(b);
+  const double delta_n = stretch_m(b, h);
   BondSegment s;
   s.id1 = store_.tag1(b);
   s.id2 = store_.tag2(b);
@@ -602,20 +596,24 @@ bool FixSoftbondBonds::try_bond(int i, int j, double gap_factor, uint64_t seed,
 
 // ---- migration and restart ----------------------------------------------------------------
 
-int FixSoftbondBonds::pack_exchange(int i, double *buf) {
-  int m = 1, k = 0;
-  auto it = by_owner_.find(atom->tag[i]);
-  if (it != by_owner_.end()) {
+// The intact bonds owned by the atom of ID tag, packed from buf[1] on with their count in
+// buf[0]; returns the doubles written. mark_sent: they leave with their atom.
+int FixSoftbondBonds::pack_bonds_of(int tag, double *buf, bool mark_sent) {
+  int k = 0;
+  auto it = by_owner_.find(tag);
+  if (it != by_owner_.end())
     for (int b = it->second.first; b < it->second.first + it->second.second; ++b) {
       if (store_.value(field::kState, b) != kStateBonded) continue;
-      store_.pack(b, buf + m);
-      store_.set_state(b, kStateSent);
-      m += BondStore::kPackedDoubles;
-      ++k;
+      store_.pack(b, buf + 1 + k++ * BondStore::kPackedDoubles);
+      if (mark_sent) store_.set_state(b, kStateSent);
     }
-    by_owner_.erase(it);
-  }
   buf[0] = k;
+  return packed_size(k);
+}
+
+int FixSoftbondBonds::pack_exchange(int i, double *buf) {
+  const int m = pack_bonds_of(atom->tag[i], buf, true);
+  by_owner_.erase(atom->tag[i]);
   pairs_valid_ = false;
   return m;
 }
@@ -650,19 +648,8 @@ int FixSoftbondBonds::maxsize_restart() {
 
 // Per atom: {size of this record, bond count, packed bonds}.
 int FixSoftbondBonds::pack_restart(int i, double *buf) {
-  const int n = size_restart(i);
-  buf[0] = n;
-  buf[1] = 0;
-  auto it = by_owner_.find(atom->tag[i]);
-  if (it == by_owner_.end()) return n;
-  int m = 2;
-  for (int b = it->second.first; b < it->second.first + it->second.second; ++b) {
-    if (store_.value(field::kState, b) != kStateBonded) continue;
-    store_.pack(b, buf + m);
-    m += BondStore::kPackedDoubles;
-    buf[1] += 1.0;
-  }
-  return n;
+  buf[0] = 1 + pack_bonds_of(atom->tag[i], buf + 1, false);
+  return static_cast<int>(buf[0]);
 }
 
 void FixSoftbondBonds::unpack_restart(int nlocal, int nth) {

@@ -122,7 +122,9 @@ class FixSoftbondBonds : public LAMMPS_NS::Fix {
   void scalar_step(int b, double dt_s);
   PairMotion motion(int b, double dt_s) const;
   void add_loads(int b, const PairLoads &loads);
-  void add_lane_loads(int b, int l);
+  BondConstants constants_of(int b) const;
+  double stretch_m(int b, const BondHistory &h) const;
+  int pack_bonds_of(int tag, double *buf, bool mark_sent);
   void record_break(int b, const PairMotion &m, const BondConstants &c, const BondHistory &h,
                     const BondForces &out);
   void return_ghost_sums(int width);

@@ -82,7 +82,7 @@ target_include_directories(liggghts-softbond SYSTEM PRIVATE ${LIGGGHTS_INCLUDE_D
 target_compile_definitions(liggghts-softbond PRIVATE ${SOFTBOND_LIGGGHTS_DEFINITIONS})
 # Hidden visibility: template instances compiled here (e.g. packaged
 # tangential models) must not replace the library's own copies through the
-# PLT (liggghts-extension-notes.md, "ABI").
+# PLT (doc/ARCHITECTURE.md).
 set_target_properties(liggghts-softbond PROPERTIES
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,5 +1,5 @@
 // Normal model "pfc/linear": the linear, no-tension point contact of PFC's
-// parallel-bond model with the deformability stiffness (model-spec.md §2).
+// parallel-bond model with the deformability stiffness (doc/model.md §2).
 //
 //   pair_style gran model pfc/linear tangential history [cohesion softbond ...]
 //

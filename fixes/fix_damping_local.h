@@ -1,6 +1,6 @@
 // fix ID group damping/local alpha A [torque A_r]
 //
-// PFC-style non-viscous local damping (model-spec.md §7.1).  After all
+// PFC-style non-viscous local damping (doc/model.md §10).  After all
 // other forces of the step are in, each translational component d of the
 // force on each atom of the group gets
 //   f[d] -= alpha   |f[d]|      sign(v[d])          [N]

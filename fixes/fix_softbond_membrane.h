@@ -2,8 +2,8 @@
 //                                [ntheta N] [nz N] [ends yes|no] [every N]
 //                                [lo Z|v_name|auto] [hi Z|v_name|auto] [shell dr]
 //
-// A flexible confining membrane around a cylindrical specimen (model-spec.md
-// §7.3, triaxial CHOICE "deformable membrane"): a uniform pressure P acting
+// A flexible confining membrane around a cylindrical specimen (doc/model.md §11,
+// a deformable membrane): a uniform pressure P acting
 // on the lateral surface of the group (and, with ends yes, on its two end
 // faces), transmitted to the outermost particles by ray casting.  Every
 // `every` steps:

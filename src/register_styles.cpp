@@ -29,7 +29,7 @@ using namespace LIGGGHTS::ContactModels;
 
 // Library ABI guard: with the compile definitions of Debian's build
 // (LAMMPS_VTK, LAMMPS_JPEG, no NONSPHERICAL/SUPERQUADRIC flags) the struct the
-// library's FixWallGran fills has this size (liggghts-extension-notes.md).
+// library's FixWallGran fills has this size (checked by test_executable_abi.cpp too).
 static_assert(sizeof(SurfacesIntersectData) == 368,
               "compile definitions do not match Debian's libliggghts (see CMakeLists.txt)");
 

@@ -1,4 +1,4 @@
-// Bending share of the failure stretch of a bond at its break (issue 7):
+// Bending share of the failure stretch of a bond at its break:
 // s = Rbar |theta| / (delta_n + Rbar |theta|), the two terms of the left side
 // of Ma & Huang Eq. 1 (without the moment factor beta).
 #ifndef SOFTBOND_PHYSICS_BENDING_SHARE_H

@@ -1,4 +1,4 @@
-// Elastic (recoverable) energy held by the bond springs (spec section 8 diagnostics).
+// Elastic (recoverable) energy held by the bond springs (doc/model.md §9 diagnostics).
 #pragma once
 
 #include "bond_history.h"

@@ -1,4 +1,4 @@
-// Bond failure (micro-crack) criteria: Ma & Huang Eqs. 1 and 2, spec section 5.
+// Bond failure (micro-crack) criteria: Ma & Huang Eqs. 1 and 2, doc/model.md §7.
 #pragma once
 
 #include <algorithm>
@@ -39,7 +39,7 @@ inline double shear_strength_Pa(double tau_c_Pa, double normal_force_N, double a
   return tau_c_Pa - sigma_Pa * tan_phi;
 }
 
-// Failure mode; both criteria in the same step count as Tensile (spec section 5.3).
+// Failure mode; both criteria in the same step count as Tensile (doc/model.md §7).
 inline BondBreak classify_failure(bool tensile, bool shear) {
   if (tensile) return BondBreak::Tensile;
   return shear ? BondBreak::Shear : BondBreak::None;

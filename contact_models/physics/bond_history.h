@@ -10,7 +10,7 @@
 
 namespace softbond {
 
-// PFC pb_state codes (spec section 4.1).
+// PFC pb_state codes (doc/model.md §4).
 constexpr double kStateNone = 0.0;           // never bonded
 constexpr double kStateBonded = 3.0;         // bonded
 constexpr double kStateBrokenTensile = 1.0;  // broken by Ma & Huang Eq. 1
@@ -57,7 +57,7 @@ constexpr int kTauC = history_field(offsetof(BondHistory, tau_c_Pa));
 constexpr int kDissipated = history_field(offsetof(BondHistory, dissipated_J));
 }  // namespace field
 
-// Installs a bond at the current distance: forces and moments start at zero (spec section 3).
+// Installs a bond at the current distance: forces and moments start at zero (doc/model.md §3).
 inline void bond_install(BondHistory &h, double distance_m, const double normal[3],
                          double sigma_c_Pa, double tau_c_Pa) {
   std::memset(&h, 0, sizeof(BondHistory));

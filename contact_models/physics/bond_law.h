@@ -1,9 +1,9 @@
 // Combined per-step law of the displacement-softening parallel bond (Ma & Huang Sec. 2,
-// spec sections 4 and 5). Canonical pair frame: particle 1 = lower atom ID, 2 = higher,
+// doc/model.md §4, §7). Canonical pair frame: particle 1 = lower atom ID, 2 = higher,
 // n = (x2 - x1)/|x2 - x1|. Every force and moment returned acts on particle 2; particle 1 gets
 // the negatives (lever arms are the caller's business).
 //
-// Energy bookkeeping (spec section 8): BondHistory::dissipated_J is the envelope work up to
+// Energy bookkeeping (doc/model.md §9): BondHistory::dissipated_J is the envelope work up to
 // delta_max minus the energy recoverable on the current unloading line (see
 // softening_dissipated_J). It is a function of delta_max only. At failure BondBreakInfo gives
 // it together with released_J, the elastic energy left in the normal, shear, bending and
@@ -87,7 +87,7 @@ inline double bond_normal_force_now_N(const BondConstants &c, const BondHistory 
 // Objective update of the stored in-plane vectors ('rotation exact|project').
 enum class FrameUpdate { Exact, Project };
 
-// Tilt + spin of the stored in-plane vectors to the current plane (spec section 4.4), built
+// Tilt + spin of the stored in-plane vectors to the current plane (doc/model.md §6), built
 // once for both vectors: exact (one quaternion, frame_rotation.h) or the projection and
 // rescaling of frame_projection.h. n and h.normal_old are unit vectors.
 template <bool Moments, FrameUpdate Update = FrameUpdate::Exact>
@@ -103,7 +103,7 @@ inline void bond_rotate_history(BondHistory &h, const double n[3], double spin_r
   if (Moments) apply_plane_rotation(r, h.bend_moment_Nm);
 }
 
-// Twist and bending increments (spec section 4.2); without Moments both stay zero.
+// Twist and bending increments (doc/model.md §6); without Moments both stay zero.
 template <bool Moments>
 inline void bond_moment_update(const BondConstants &c, BondHistory &h, const BondKinematics &k,
                                const double n[3]) {
@@ -128,7 +128,7 @@ inline bool shear_criterion_met(const BondConstants &c, const BondHistory &h,
   return tau_Pa >= strength_Pa;
 }
 
-// Ma & Huang Eq. 1 then Eq. 2; ties are Tensile (model-spec §5.3).
+// Ma & Huang Eq. 1 then Eq. 2; ties are Tensile (doc/model.md §7).
 template <bool ShearFailure, bool Coulomb>
 inline BondBreak bond_failure_mode(const BondConstants &c, const BondHistory &h, double delta_n_m,
                                    double theta_rad, double normal_force_N, double delta_c_m) {
@@ -152,7 +152,7 @@ inline BondBreakInfo bond_break_info(const BondConstants &c, const BondHistory &
   return info;
 }
 
-// Marks the bond broken and zeroes its forces and moments (spec section 5.4).
+// Marks the bond broken and zeroes its forces and moments (doc/model.md §7).
 inline void bond_break(BondHistory &h, BondBreak mode) {
   h.state = mode == BondBreak::Tensile ? kStateBrokenTensile : kStateBrokenShear;
   zero3(h.shear_force_N);
@@ -208,7 +208,7 @@ inline BondForces bond_step(const BondConstants &c, BondHistory &h, const BondKi
     bond_fill_forces(h, n, force_N, out);
     return out;
   }
-  bond_zero_forces(out);  // a broken bond carries nothing from this step on (spec §5.4)
+  bond_zero_forces(out);  // a broken bond carries nothing from this step on (doc/model.md §7)
   out.info = bond_break_info(c, h, delta_n_m, theta_rad, force_N);
   out.info.both_criteria = ShearFailure && out.broke == BondBreak::Tensile &&
                            shear_criterion_met<Coulomb>(c, h, force_N);

@@ -1,4 +1,4 @@
-// Elastic bond twisting and bending springs (PFC parallel bond, spec section 4.2):
+// Elastic bond twisting and bending springs (PFC parallel bond, doc/model.md §6):
 // Mt <- Mt - ksbar J dtheta_t,  Mb <- R(Mb) - knbar I dtheta_b,
 // dtheta_t = dtheta . n, dtheta_b = dtheta - dtheta_t n, dtheta = (w2 - w1) dt.
 #pragma once
@@ -20,7 +20,7 @@ inline void bond_bend_increment(double bend_moment_Nm[3], double bend_Nm_per_rad
                                 n);  // -knbar I dtheta_b
 }
 
-// |theta_bar| = |Mb| / (knbar I) [rad] (spec section 5.1 CHOICE): bending stays elastic, so this
+// |theta_bar| = |Mb| / (knbar I) [rad] (doc/model.md §7): bending stays elastic, so this
 // is the accumulated, rotated bending angle. Zero when the bending stiffness is zero.
 inline double bend_angle_rad(const double bend_moment_Nm[3], double bend_Nm_per_rad) {
   if (!(bend_Nm_per_rad > 0.0)) return 0.0;

@@ -1,4 +1,4 @@
-// Parallel-bond cross-section and stiffnesses (PFC "pb_deformability"), spec section 3.
+// Parallel-bond cross-section and stiffnesses (PFC "pb_deformability"), doc/model.md §3.
 #pragma once
 
 #include <algorithm>
@@ -53,7 +53,7 @@ inline BondConstants bond_constants_from_section(double bond_radius_m, double le
                                  std::tan(friction_angle_rad));
 }
 
-// Ball-ball bond: Rbar = lambda min(R1, R2), L = R1 + R2 (spec section 3).
+// Ball-ball bond: Rbar = lambda min(R1, R2), L = R1 + R2 (doc/model.md §3).
 inline BondConstants bond_constants(double r1_m, double r2_m, double radius_multiplier,
                                     double bond_modulus_Pa, double bond_stiffness_ratio,
                                     double beta, double chi, double friction_angle_rad) {
@@ -62,7 +62,7 @@ inline BondConstants bond_constants(double r1_m, double r2_m, double radius_mult
                                      friction_angle_rad);
 }
 
-// Ball-facet bond: Rbar = lambda R, L = R (spec section 3).
+// Ball-facet bond: Rbar = lambda R, L = R (doc/model.md §3).
 inline BondConstants bond_constants_ball_wall(double r_m, double radius_multiplier,
                                               double bond_modulus_Pa, double bond_stiffness_ratio,
                                               double beta, double chi, double friction_angle_rad) {

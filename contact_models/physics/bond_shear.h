@@ -1,4 +1,4 @@
-// Elastic bond shear spring (PFC parallel bond, spec section 4.2): Fb_s <- R(Fb_s) - ksbar A ds.
+// Elastic bond shear spring (PFC parallel bond, doc/model.md §6): Fb_s <- R(Fb_s) - ksbar A ds.
 #pragma once
 
 #include "math_util.h"

@@ -1,5 +1,5 @@
 // Per-bond strengths drawn from a truncated Gaussian (Ma & Huang Sec. 3: "Both the shear and
-// normal bond strengths follow Gaussian distributions"), spec section 6.
+// normal bond strengths follow Gaussian distributions"), doc/model.md §8.
 //
 // Counter-based: the draw depends only on (seed, atom-ID pair, stream), not on the order in
 // which bonds are created, the number of MPI ranks or the platform's std:: random engines.

@@ -1,4 +1,4 @@
-// Critical time-step estimates (PFC style, spec section 7.1): dt = sqrt(m / K) per body.
+// Critical time-step estimates (PFC style, doc/model.md §10): dt = sqrt(m / K) per body.
 #pragma once
 
 #include <cmath>

@@ -1,5 +1,5 @@
 // Objective rotation of stored contact-plane vectors (shear force, bending moment) when the
-// contact normal turns, spec section 4.4: tilt n_old -> n_new (Rodrigues), spin about n_new,
+// contact normal turns, doc/model.md §6: tilt n_old -> n_new (Rodrigues), spin about n_new,
 // re-project onto the new plane.
 #pragma once
 
@@ -54,7 +54,7 @@ inline void small_angle_cos_sin(double phi, double &c, double &s) {
 
 // The rotation of one step, built once and applied to every stored vector of a contact:
 // tilt from unit n_old to unit n_new, then spin about n_new, as one quaternion
-// q = q_spin q_tilt; then re-projection onto the new plane (spec section 4.4).
+// q = q_spin q_tilt; then re-projection onto the new plane (doc/model.md §6).
 // q_tilt = (1 + c, n_old x n_new) is the minimal rotation, left unnormalised (|q_tilt|^2 =
 // 2 (1 + c)) so that no square root is needed: the rotation divides by |q|^2 instead. It is
 // skipped (q_tilt = 1) for antiparallel normals. q_spin = (cos(phi/2), sin(phi/2) n_new).

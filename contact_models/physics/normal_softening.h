@@ -1,8 +1,8 @@
 // Normal bond component with linear displacement softening: Ma & Huang Fig. 1 / Eq. 3,
-// spec sections 4.3 and 4.5. Stretch delta is the neutral-plane stretch, tension positive;
+// doc/model.md §4, §5. Stretch delta is the neutral-plane stretch, tension positive;
 // the returned force is tension positive (compression negative).
 //
-// Unloading inside the softening branch is not fixed by any source (spec section 4.5):
+// Unloading inside the softening branch is not fixed by any source (doc/model.md §5):
 //  - Secant (default): damage unloading to the origin, F = f_env(delta_max) delta / delta_max.
 //    Energy is dissipated only on the envelope.
 //  - Elastic: unloading with the elastic slope k_l to a plastic opening
@@ -18,7 +18,7 @@ namespace softbond {
 
 enum class Unloading { Secant, Elastic };
 
-// delta1 = F_max / k_l [m]: stretch at peak force (spec section 4.3).
+// delta1 = F_max / k_l [m]: stretch at peak force (doc/model.md §4).
 inline double softening_peak_stretch_m(double f_max_N, double kn_N_per_m) {
   return f_max_N / kn_N_per_m;
 }
@@ -61,7 +61,7 @@ inline double normal_unloading_force_N(double delta_m, double f_max_N, double kn
   return f_max_env_N * delta_m / s.delta_max_m;
 }
 
-// Bond normal force Fb_n [N], tension positive; updates the history s (spec section 4.3).
+// Bond normal force Fb_n [N], tension positive; updates the history s (doc/model.md §4).
 inline double normal_bond_force_N(double delta_n_m, double f_max_N, double kn_N_per_m, double chi,
                                   Unloading rule, NormalState &s) {
   if (delta_n_m < 0.0) return kn_N_per_m * delta_n_m;
@@ -76,7 +76,7 @@ inline double normal_bond_force_N(double delta_n_m, double f_max_N, double kn_N_
   return normal_envelope_N(delta_n_m, f_max_N, kn_N_per_m, chi);
 }
 
-// Work W = integral of f_env from 0 to delta_max [J] (Ma & Huang Fig. 1, spec section 8).
+// Work W = integral of f_env from 0 to delta_max [J] (Ma & Huang Fig. 1, doc/model.md §9).
 // Exact: the envelope is piecewise linear. Equals 0.5 F_max delta_c for delta_max >= delta_c.
 inline double softening_work_J(double delta_max_m, double f_max_N, double kn_N_per_m, double chi) {
   if (delta_max_m <= 0.0) return 0.0;
@@ -101,7 +101,7 @@ inline double recoverable_normal_energy_J(double delta_max_m, double f_max_N, do
 }
 
 // Softening work dissipated so far [J] = envelope work up to delta_max minus the recoverable
-// energy (spec section 8). Depends on delta_max only, so it never decreases on unloading; for a
+// energy (doc/model.md §9). Depends on delta_max only, so it never decreases on unloading; for a
 // fully separated bond (delta_max >= delta_c) it equals 0.5 F_max delta_c.
 inline double softening_dissipated_J(double delta_max_m, double f_max_N, double kn_N_per_m,
                                      double chi, Unloading rule) {

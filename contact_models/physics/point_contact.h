@@ -1,4 +1,4 @@
-// Linear point contact (PFC "deformability" method), spec section 2.
+// Linear point contact (PFC "deformability" method), doc/model.md §2.
 #pragma once
 
 #include <algorithm>
@@ -27,13 +27,13 @@ inline PointStiffness point_stiffness_ball_ball(double r1_m, double r2_m, double
   return point_stiffness(std::min(r1_m, r2_m), r1_m + r2_m, modulus_Pa, stiffness_ratio);
 }
 
-// Ball-wall (PFC facet rule, spec section 2 CHOICE): r = L = R, so kn = pi R Ec.
+// Ball-wall (PFC facet rule, doc/model.md §2): r = L = R, so kn = pi R Ec.
 inline PointStiffness point_stiffness_ball_wall(double r_m, double modulus_Pa,
                                                 double stiffness_ratio) {
   return point_stiffness(r_m, r_m, modulus_Pa, stiffness_ratio);
 }
 
-// F_n^l = kn max(0, overlap) [N], compression positive, no tension (spec section 2).
+// F_n^l = kn max(0, overlap) [N], compression positive, no tension (doc/model.md §2).
 inline double point_normal_force_N(double kn_N_per_m, double overlap_m) {
   return kn_N_per_m * std::max(0.0, overlap_m);
 }

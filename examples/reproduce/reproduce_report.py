@@ -119,7 +119,7 @@ def series(st, q, varpi=None, chi=None):
     return sorted(out)
 
 
-# Where the measurements of what sets the factor ours/paper are (issue 7's attribution study).
+# Where the measurements of what sets the factor ours/paper are (the attribution study, examples/genesis/STUDY.md).
 WHY_FACTOR = (" The factor is the same with brittle bonds, at both specimen sizes and after "
               "calibration. What moves it (the bending term of Eq. 1: β̄ = 0 raises the ratio "
               "by 87 %; platen friction 0.5: +11.5 %) and what does not (size, radius range, "

@@ -1,6 +1,6 @@
 // Bad input stops a scene before its first step with a message that names
 // the style, the keyword or property, the offending value and the accepted
-// range (issue: input validation).  Property values and pair_style keywords
+// range.  Property values and pair_style keywords
 // reach two_particle.in through -var; what -var cannot reach there (a
 // missing or extra property, the atom style, newton, fix softbond/install
 // keywords) goes through scenes/bad_input.in.
@@ -219,7 +219,7 @@ TEST(BadInput, BadAllowNoneValueStopsBeforeFirstStepNamingValueAndAcceptedValues
       {"fix softbond/install", "allowNone = 'maybe'", "accepted values: yes no"});
 }
 
-// --- runs that would finish quietly with nothing or garbage (issue 10) -----
+// --- runs that would finish quietly with nothing or garbage ------------
 
 namespace {
 

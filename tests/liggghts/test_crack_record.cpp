@@ -1,4 +1,4 @@
-// fix softbond/cracks record (issue 10 item 4): resuming from a periodic
+// fix softbond/cracks record: resuming from a periodic
 // restart file written before the end of a run, on 1 or 2 ranks, gives a
 // crack table with no duplicated and no missing row, counts equal to the
 // table and VTK frames with the cracks from before the restart; f_ID[6] is the installed-bond count

@@ -1,4 +1,4 @@
-// The executable and its build match Debian's libliggghts (issue item 1).
+// The executable and its build match Debian's libliggghts.
 #include <gtest/gtest.h>
 
 #include <cmath>

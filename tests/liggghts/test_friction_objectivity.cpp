@@ -1,4 +1,4 @@
-// Objectivity of the packaged point-contact friction (issue 10 item 6): a
+// Objectivity of the packaged point-contact friction: a
 // touching, UNbonded pair whose tangential spring (LIGGGHTS 'tangential
 // history') is loaded by a shear u0 is rotated rigidly, spins included,
 // through 90 degrees in 2000 steps (scenes/friction_rotate.in).  An

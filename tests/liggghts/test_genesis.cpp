@@ -1,4 +1,4 @@
-// Sample genesis (issue 4 item 1, issue 7 item 2): examples/genesis/make-sample
+// Sample genesis: examples/genesis/make-sample
 // run through build/liggghts-softbond on CI-sized vessels (about 500
 // particles, 10-20 s each on one rank).  Checked: the outputs exist with the
 // keys the lab-test scenes read; the expansion reaches the target porosity

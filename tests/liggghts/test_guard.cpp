@@ -1,8 +1,8 @@
 // The time-step guard and fix softbond/guard (contact_models/
 // softbond_timestep_guard.h, fixes/fix_softbond_guard.cpp): a time step
 // above dtSafety x the critical step stops the run before its first step
-// (issue 10: 34 x the critical step used to print one WARNING and finish
-// with exit code 0); the estimate includes wall contacts and is redone at
+// (34 x the critical step must not just print a WARNING and finish with
+// exit code 0); the estimate includes wall contacts and is redone at
 // every run; a diverged run (lost atoms, NaN or infinite values) stops with
 // an error naming the step.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Hard cases stay numerically stable (issue: verification 7c), on two
+// Hard cases stay numerically stable, on two
 // bonded spheres: extreme softening coefficients, extreme strength ratios and
 // a 1:10 radius pair.  Each run must end with the bond broken in the
 // expected mode and recorded (it never vanishes silently), no NaN anywhere.

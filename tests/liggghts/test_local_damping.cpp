@@ -1,4 +1,4 @@
-// fix damping/local (issue 4 item 2; model-spec.md §7.1) run through
+// fix damping/local (doc/model.md §10) run through
 // build/liggghts-softbond.  Scenes: tests/liggghts/scenes/damping_*.in.
 // The expectations are worked out here from the damping law
 // F_d = -alpha |F| sign(v), independently of the fix's code.

@@ -1,5 +1,5 @@
 // Two bonded spheres under prescribed motion, run through
-// build/liggghts-softbond (issue: verification 7b).  The expected curves are
+// build/liggghts-softbond.  The expected curves are
 // written out here from the paper's formulas, independently of the law's code.
 #include <gtest/gtest.h>
 
@@ -276,7 +276,7 @@ TEST(TwoParticleBond, PullAndShearBreaksAreRecordedAsTensileAndShearCracks) {
   EXPECT_EQ(b.rows[0][b.col("mode")], 2.0);
   EXPECT_EQ(a.rows[0][a.col("id1")], 1.0);
   EXPECT_EQ(a.rows[0][a.col("id2")], 2.0);
-  // Work of separation on the envelope: 1/2 F_max delta_c (spec §8), split into
+  // Work of separation on the envelope: 1/2 F_max delta_c (doc/model.md §9), split into
   // dissipated + released; the break step overshoots delta_c by < 1e-9 m.
   const double w = a.rows[0][a.col("dissipated_J")] + a.rows[0][a.col("released_J")];
   EXPECT_NEAR(w, 0.5 * Fmax * deltac, 1e-6 * 0.5 * Fmax * deltac);

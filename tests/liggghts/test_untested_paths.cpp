@@ -1,5 +1,5 @@
-// Paths of the bond glue that no other test drove through LIGGGHTS (issue 10
-// item 7), each against a closed form written out here: a bonded pair in
+// Paths of the bond glue that no other test drives through LIGGGHTS, each
+// against a closed form written out here: a bonded pair in
 // compression, a broken pair coming back into contact, the torques on both
 // particles of an unequal pair (moment balance), elastic unloading in
 // softening, and the distribution of the installed strengths.

@@ -1,4 +1,4 @@
-// Failure criteria, Ma & Huang Eqs. 1 and 2, spec section 5.
+// Failure criteria, Ma & Huang Eqs. 1 and 2, doc/model.md §7.
 #include <gtest/gtest.h>
 
 #include <cmath>

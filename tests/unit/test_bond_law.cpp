@@ -1,4 +1,4 @@
-// Combined per-step bond law (Ma & Huang Sec. 2, spec sections 4, 5 and 8): issue req. 7a.
+// Combined per-step bond law (Ma & Huang Sec. 2, doc/model.md §4, §7, §9): issue req. 7a.
 #include <gtest/gtest.h>
 
 #include <algorithm>

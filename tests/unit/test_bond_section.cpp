@@ -1,4 +1,4 @@
-// Bond section and stiffnesses (PFC pb_deformability), spec section 3.
+// Bond section and stiffnesses (PFC pb_deformability), doc/model.md §3.
 #include <gtest/gtest.h>
 
 #include <cmath>

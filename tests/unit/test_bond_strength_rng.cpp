@@ -1,4 +1,4 @@
-// Deterministic per-bond strength draws, spec section 6.
+// Deterministic per-bond strength draws, doc/model.md §8.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// PFC-style critical time-step estimates, spec section 7.1.
+// PFC-style critical time-step estimates, doc/model.md §10.
 #include <gtest/gtest.h>
 
 #include <cmath>

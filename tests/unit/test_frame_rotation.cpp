@@ -1,4 +1,4 @@
-// Objective rotation of stored contact-plane vectors, spec section 4.4.
+// Objective rotation of stored contact-plane vectors, doc/model.md §6.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Normal softening law (Ma & Huang Fig. 1 / Eq. 3, spec sections 4.3, 4.5 and 8) in isolation.
+// Normal softening law (Ma & Huang Fig. 1 / Eq. 3, doc/model.md §4, §5, §9) in isolation.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Point-contact stiffness (PFC deformability) and no-tension normal force, spec section 2.
+// Point-contact stiffness (PFC deformability) and no-tension normal force, doc/model.md §2.
 #include <gtest/gtest.h>
 
 #include <cmath>

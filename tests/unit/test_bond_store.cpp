@@ -130,6 +130,7 @@ TEST(PairKinematics, MotionIsTheRelativeContactPointVelocityInThePlaneTimesDt) {
   EXPECT_DOUBLE_EQ(m.arm1_m, 1.5e-3);
   EXPECT_DOUBLE_EQ(m.arm2_m, 1.5e-3);
   // v_c1 = v1 + w1 x (1.5e-3 x) = (0, 0.1 + 0.015, 0); v_c2 = w2 x (-1.5e-3 x) = (0, 0.015, 0)
+  // 1e-20 m: a few ulps of the 1e-7 m increment (products and a difference of O(0.1) m/s).
   EXPECT_NEAR(m.dshear_m.y, (0.015 - 0.115) * 1e-6, 1e-20);
   EXPECT_DOUBLE_EQ(m.dtheta_rad.z, -20.0 * 1e-6);
   EXPECT_DOUBLE_EQ(m.spin_rad, 0.0);
@@ -152,7 +153,9 @@ TEST(PairKinematics, LoadsOfABondForceAtTheContactPointBalanceAboutAnyPoint) {
   const softbond::Vec3 net = softbond::plus(
       softbond::plus(l.torque_1_Nm, softbond::cross(x1, softbond::scale(-1.0, f2))),
       softbond::plus(l.torque_2_Nm, softbond::cross(x2, f2)));
-  EXPECT_NEAR(net.x, 0.0, 1e-15);  // N m; the torques are of order 1e-2 N m
+  // 1e-15 N m: the torques are of order 1e-2 N m, so a sum of them cancels to ~1e-17; a lever
+  // arm off by a fraction of a percent would leave 1e-5 N m.
+  EXPECT_NEAR(net.x, 0.0, 1e-15);
   EXPECT_NEAR(net.y, 0.0, 1e-15);
   EXPECT_NEAR(net.z, 0.0, 1e-15);
 }

@@ -1,6 +1,6 @@
 // The crack record's columns: the one declaration of their names, units and meanings, in the
 // order of fix softbond/cracks' table (cracks.csv). The CSV header and rows, the VTK point
-// arrays of the crack frames, post/softbond_post.py (which reads this table from this file:
+// arrays of the crack frames, post/softbond/analysis.py (which reads this table from this file:
 // one entry per column, the four strings and the kind on the entry's first lines, no quotes
 // inside a string) and the column table of doc/fix_softbond_cracks.md all come from it.
 // No LIGGGHTS here.

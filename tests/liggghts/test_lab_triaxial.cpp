@@ -82,7 +82,7 @@ std::string sample(const std::string &name, const std::string &args) {
     if (m == dir) return dir;
   fs::remove_all(dir);
   fs::create_directories(fs::path(dir).parent_path());
-  const std::string cmd = "/usr/bin/python3 '" + kRepo + "/examples/genesis/make-sample' " + args +
+  const std::string cmd = "'" + kRepo + "/bin/softbond' sample " + args +
                           " --seed 1 --out '" + dir + "' --exe '" + SOFTBOND_EXECUTABLE + "' > '" +
                           dir + ".log' 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir + ".log");
@@ -110,7 +110,7 @@ SceneRun lab(const std::string &scene, const std::string &dir, Vars vars, int np
 }
 
 bool analyze(const std::string &run_dir) {
-  const std::string cmd = "/usr/bin/python3 '" + kRepo + "/post/analyze-run' '" + run_dir +
+  const std::string cmd = "'" + kRepo + "/bin/softbond' analyze '" + run_dir +
                           "' > '" + run_dir + "/analyze.txt' 2>&1";
   return std::system(cmd.c_str()) == 0 && fs::exists(run_dir + "/summary.json");
 }

@@ -1,4 +1,4 @@
-# The post/ tools' tests run under Debian's Python (numpy, matplotlib) and
+# The toolkit's tests (post/softbond, importable with post/ on PYTHONPATH) run under Debian's Python (numpy, matplotlib) and
 # ParaView's pvbatch; one CTest entry per test file.
 file(GLOB POST_TESTS RELATIVE ${CMAKE_CURRENT_LIST_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/test_*.py)
 foreach(t IN LISTS POST_TESTS)
@@ -6,5 +6,6 @@ foreach(t IN LISTS POST_TESTS)
   add_test(NAME post.${name}
            COMMAND /usr/bin/python3 -m unittest discover -v -s tests/post -p ${t}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(post.${name} PROPERTIES TIMEOUT 600)
+  set_tests_properties(post.${name} PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/post")
 endforeach()

@@ -39,7 +39,7 @@ import numpy as np
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(
     os.path.abspath(__file__))))
 POST = os.path.join(REPO, "post")
-sys.path.insert(0, POST)
+TOOLKIT = os.path.join(REPO, "bin", "softbond")
 
 STRAIN_BREAKS = [0.0, 0.001, 0.0034, 0.006, 0.0076]
 STRESS_BREAKS_MPA = [0.0, 10.0, 58.0, 100.0, 36.0]

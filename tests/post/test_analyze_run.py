@@ -10,7 +10,7 @@ import unittest
 
 import synthetic_runs as syn
 
-ANALYZE = os.path.join(syn.POST, "analyze-run")
+ANALYZE = os.path.join(syn.POST, "analyze-run")   # the wrapper of `softbond analyze`
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 PLOTS = ("stress_strain.png", "cracks_vs_strain.png", "crack_orientation.png")
 

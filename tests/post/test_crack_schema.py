@@ -3,8 +3,7 @@
 import os
 import unittest
 
-import synthetic_runs  # noqa: F401 (makes post/ importable, as for the other post tests)
-import softbond_post as sp
+from softbond import analysis as sp
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -31,7 +30,7 @@ class CrackSchema(unittest.TestCase):
         self.assertEqual(arrays, {"step", "mode", "normal", "radius", "released_J"})
 
     def test_the_paraview_readme_names_every_vtk_array(self):
-        with open(os.path.join(REPO, "post", "paraview", "README.md")) as handle:
+        with open(os.path.join(REPO, "post", "softbond", "paraview", "README.md")) as handle:
             readme = handle.read()
         for array in sorted({c["vtk"] for c in sp.crack_schema() if c["vtk"]}):
             self.assertIn("`%s`" % array, readme, array)

@@ -1,4 +1,4 @@
-"""post/paraview/crack_state.py: which step a crack picture shows, and the
+"""post/softbond/paraview/crack_state.py: which step a crack picture shows, and the
 outline, scale bar and framing drawn around it (no ParaView needed)."""
 
 import json
@@ -11,8 +11,7 @@ import numpy as np
 
 import synthetic_runs as syn
 
-sys.path.insert(0, os.path.join(syn.POST, "paraview"))
-import crack_state as cs  # noqa: E402
+from softbond.paraview import crack_state as cs
 
 # Geometry tests: sums and products of a few doubles, exact to ~1e-16 m;
 # 1e-12 m is far below any visible difference.

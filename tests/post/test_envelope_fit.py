@@ -1,4 +1,4 @@
-"""post/softbond_envelope.py against synthetic envelopes with known parameters.
+"""post/softbond/envelope_fit.py against synthetic envelopes with known parameters.
 
 Noise-free points must return their parameters to round-off (relative 1e-9: a least-squares
 solve of a handful of points of size 1e8 Pa); with a seeded noise of 1 MPa (about 1 % of the
@@ -8,9 +8,8 @@ import math
 import random
 import unittest
 
-import synthetic_runs  # noqa: F401 (makes post/ importable, as for the other post tests)
-import softbond_envelope as env
-from softbond_envelope import Point
+from softbond import envelope_fit as env
+from softbond.envelope_fit import Point
 
 MPA = 1e6
 

@@ -1,4 +1,4 @@
-"""The headless ParaView command lines of post/paraview/README.md, run as written
+"""The headless ParaView command lines of post/softbond/paraview/README.md, run as written
 (placeholders replaced) on a small synthetic run: each must exit 0 and write a
 non-empty PNG of the documented size class.  Without `-s "-screen 0 ... -noreset"`
 xvfb-run's default screen makes pvbatch abort with "bad X server connection"."""
@@ -12,7 +12,7 @@ import unittest
 
 from test_render_cracks import REPO, make_run_dir, read_png
 
-README = os.path.join(REPO, "post", "paraview", "README.md")
+README = os.path.join(REPO, "post", "softbond", "paraview", "README.md")
 
 
 def documented_commands():
@@ -48,7 +48,8 @@ class DocumentedParaViewCommands(unittest.TestCase):
             command = re.sub(placeholder, value, command)
         if "cracks_view.py" in command and "CRACKS_SCREENSHOT" not in command:
             command = "CRACKS_SCREENSHOT=%s %s" % (out_png, command)
-        proc = subprocess.run(command, shell=True, cwd=REPO, stdout=subprocess.PIPE,
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}  # as a user types it
+        proc = subprocess.run(command, shell=True, cwd=REPO, env=env, stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT, universal_newlines=True,
                               errors="replace", timeout=300)
         self.assertEqual(proc.returncode, 0, command + "\n" + proc.stdout)

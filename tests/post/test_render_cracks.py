@@ -20,8 +20,7 @@ import zlib
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 LAUNCHER = os.path.join(REPO, "post", "render-cracks")
-sys.path.insert(0, os.path.join(REPO, "post", "paraview"))
-import crack_common  # noqa: E402  (pure-python part only)
+from softbond.paraview import crack_common  # pure-python part only
 
 HAVE_PVBATCH = shutil.which("pvbatch") is not None
 
@@ -375,7 +374,7 @@ class RenderCracksTest(unittest.TestCase):
 
 
 class DiscoveryTest(unittest.TestCase):
-    """Pure-python file discovery in post/paraview/crack_common.py."""
+    """Pure-python file discovery in post/softbond/paraview/crack_common.py."""
 
     def setUp(self):
         self.tmp = tempfile.mkdtemp(prefix="test_crack_common_")

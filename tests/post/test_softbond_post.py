@@ -1,4 +1,4 @@
-"""Unit tests of post/softbond_post.py on synthetic curves and cracks."""
+"""Unit tests of post/softbond/analysis.py on synthetic curves and cracks."""
 
 import math
 import os
@@ -8,7 +8,7 @@ import unittest
 import numpy as np
 
 import synthetic_runs as syn
-import softbond_post as sp
+from softbond import analysis as sp
 
 # Relative tolerance for values computed by interpolation or least squares
 # on exactly piecewise-linear data: only float64 rounding separates them from

@@ -1,4 +1,4 @@
-"""post/study_plots.py: the shared plotting helpers of the study drivers."""
+"""post/softbond/plots.py: the shared plotting helpers of the study drivers."""
 
 import os
 import tempfile
@@ -6,8 +6,7 @@ import unittest
 
 import numpy as np
 
-import synthetic_runs  # noqa: F401  (puts post/ on sys.path)
-import study_plots as spl
+from softbond import plots as spl
 
 
 def bar_heights(axes):

@@ -1,4 +1,4 @@
-"""post/softbond_toughness.py: the K_IC formulas against tabulated and hand-worked values,
+"""post/softbond/fracture.py: the K_IC formulas against tabulated and hand-worked values,
 their ranges, and the process-zone measure on synthetic crack clouds."""
 
 import math
@@ -6,8 +6,7 @@ import unittest
 
 import numpy as np
 
-import synthetic_runs  # noqa: F401 (makes post/ importable, as for the other post tests)
-import softbond_toughness as kt
+from softbond import fracture as kt
 
 
 class NotchedBeam(unittest.TestCase):

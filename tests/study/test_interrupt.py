@@ -1,4 +1,4 @@
-"""Ctrl-C on the Python drivers (examples/study/interrupts.py): SIGINT sent to
+"""Ctrl-C on the Python drivers (post/softbond/interrupts.py): SIGINT sent to
 the driver alone (not to its process group, so the driver itself must stop its
 children) ends it with exit code 130 and one line, no traceback and no FAILED
 line; every process it started is gone; a study driver resumes with the same

@@ -1,13 +1,13 @@
 """STUDY.md of examples/genesis/attribution: one table per factor, effects on E and
 on UCS/UTS against the baseline, bending share of the failure stretch."""
 
+from softbond import repo
 import os
 import time
 
-import softbond_study as sb
+from softbond import engine as sb
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-NOTES = os.path.join(HERE, "attribution_notes.md")
+NOTES = os.path.join(repo.GENESIS, "attribution_notes.md")
 QUANTS = ("young_gpa", "poisson", "ucs_mpa", "uts_mpa", "ratio", "ucs_peak_strain", "porosity",
           "coordination", "z_bonded", "bend_mean_ucs", "bend_dominated_ucs", "bend_mean_uts")
 HEAD = ("E (GPa)", "ν", "UCS (MPa)", "UTS (MPa)", "UCS/UTS", "ε_peak UCS (%)", "porosity",

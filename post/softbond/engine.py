@@ -21,6 +21,7 @@ library only: drivers that plot import matplotlib themselves.
 
 import fcntl
 import hashlib
+from softbond import repo
 import json
 import os
 import shutil
@@ -30,15 +31,11 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-import interrupts
+from softbond import interrupts
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
-LAB = os.path.join(REPO, "examples", "lab")
-MAKE_SAMPLE = os.path.join(REPO, "examples", "genesis", "make-sample")
-ANALYZE = os.path.join(REPO, "post", "analyze-run")
-DEFAULT_EXE = os.environ.get("SOFTBOND_EXECUTABLE",
-                             os.path.join(REPO, "build", "liggghts-softbond"))
+REPO, LAB, DEFAULT_EXE = repo.REPO, repo.LAB, repo.DEFAULT_EXE
+MAKE_SAMPLE = repo.toolkit("sample")
+ANALYZE = repo.toolkit("analyze")
 TESTS = ("ucs", "uts", "triaxial", "extension", "brazilian", "scb", "beam")
 
 # Specimen sizes [m]: cylinders for ucs/uts/triaxial/extension, discs for the
@@ -209,7 +206,7 @@ class SampleCache:
             t0 = time.time()
             tmp = path + ".partial"
             shutil.rmtree(tmp, ignore_errors=True)
-            cmd = [MAKE_SAMPLE] + sample.make_args() + ["--out", tmp, "--exe", self.exe]
+            cmd = MAKE_SAMPLE + sample.make_args() + ["--out", tmp, "--exe", self.exe]
             proc = interrupts.start(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                     universal_newlines=True, errors="replace")
             text = proc.communicate()[0]
@@ -339,7 +336,7 @@ def execute(job, exe, cache, study_dir, log, lab=LAB):
     if rc != 0:
         result["error"] = "LIGGGHTS exit %d: %s" % (rc, tail(os.path.join(run_dir, "log.lammps")))
         return result
-    arc, _, _, _ = run_measured([ANALYZE, run_dir], os.path.join(run_dir, "analyze.log"))
+    arc, _, _, _ = run_measured(ANALYZE + [run_dir], os.path.join(run_dir, "analyze.log"))
     result["summary"] = read_json(os.path.join(run_dir, "summary.json"), {})
     if arc != 0:
         result["error"] = "analyze-run exit %d: %s" % (arc, tail(os.path.join(run_dir,

@@ -14,14 +14,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from softbond import repo
+
 STEP = "step"
 STRAIN = "strain_axial"
 STRESS = "stress_axial_pa"
 LATERAL = "strain_lateral"
 
-REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCHEMA_HEADER = os.path.join(REPO, "contact_models", "softbond_crack_schema.h")
-RECORDS_HEADER = os.path.join(REPO, "contact_models", "softbond_records.h")
+REPO = repo.REPO
+SCHEMA_HEADER = os.path.join(repo.CONTACT_MODELS, "softbond_crack_schema.h")
+RECORDS_HEADER = os.path.join(repo.CONTACT_MODELS, "softbond_records.h")
 
 
 def crack_schema(path=SCHEMA_HEADER):
@@ -576,8 +578,8 @@ def extension_keys(run, peak_stress):
 def toughness_keys(run, peak_stress):
     """K_IC from the peak load of an SCB or notched-beam test, and its process zone: the
     loading cracks up to the peak ahead of the notch tip, within half the ligament of the
-    notch plane (post/softbond_toughness.py, doc/fracture_toughness.md)."""
-    import softbond_toughness as kt
+    notch plane (post/softbond/fracture.py, doc/fracture_toughness.md)."""
+    from softbond import fracture as kt
     t = run.test
     _, _, index = peak(run.curve)
     load = float(run.curve[LOAD][index]) if LOAD in run.curve else math.nan

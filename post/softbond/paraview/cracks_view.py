@@ -1,6 +1,6 @@
 """Interactive ParaView view of a LIGGGHTS crack run (time series).
 
-    CRACKS_RUN_DIR=/path/to/run paraview --script=post/paraview/cracks_view.py
+    CRACKS_RUN_DIR=/path/to/run paraview --script=post/softbond/paraview/cracks_view.py
 
 (or, from the ParaView GUI: View > Python Shell > Run Script, after setting
 CRACKS_RUN_DIR before starting paraview; under pvpython/pvbatch the run
@@ -29,39 +29,7 @@ import tempfile
 from paraview import simple as pvs
 
 
-def _here():
-    """Directory of this script (to import crack_common next to it).
-
-    ``paraview --script=`` executes the file without setting __file__, so
-    also look at $CRACKS_PV_DIR and at the --script option on the command
-    line (sys.argv, or /proc/self/cmdline of the GUI process)."""
-    cands = []
-    try:
-        cands.append(os.path.dirname(os.path.abspath(__file__)))
-    except NameError:
-        pass
-    if os.environ.get("CRACKS_PV_DIR"):
-        cands.append(os.environ["CRACKS_PV_DIR"])
-    args = list(sys.argv)
-    try:
-        with open("/proc/self/cmdline", "rb") as f:
-            args += [a.decode("utf-8", "replace") for a in f.read().split(b"\0")]
-    except OSError:
-        pass
-    for k, a in enumerate(args):
-        if a.startswith("--script="):
-            cands.append(os.path.dirname(os.path.abspath(a.split("=", 1)[1])))
-        elif a == "--script" and k + 1 < len(args):
-            cands.append(os.path.dirname(os.path.abspath(args[k + 1])))
-    for d in cands:
-        if os.path.isfile(os.path.join(d, "crack_common.py")):
-            return d
-    raise RuntimeError("cracks_view.py: cannot find crack_common.py; set "
-                       "CRACKS_PV_DIR=/path/to/repo/post/paraview")
-
-
-sys.path.insert(0, _here())
-import crack_common as cc  # noqa: E402
+from softbond.paraview import crack_common as cc
 
 CRACK_ARRAYS = ["mode", "normal", "radius", "step"]
 

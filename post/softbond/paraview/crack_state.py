@@ -16,8 +16,7 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-import softbond_post as sp  # noqa: E402
+from softbond import analysis as sp
 
 STATES = ("peak", "80", "stop")
 AUTO_HEIGHT = 900

@@ -2,7 +2,7 @@
 
 Run with pvbatch (normally through the ``post/render-cracks`` launcher):
 
-    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvbatch post/paraview/render_cracks.py RUN_DIR OUT.png \
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" pvbatch post/softbond/paraview/render_cracks.py RUN_DIR OUT.png \
         [--at peak|80|stop|STEP] [--view iso|front|side|top] [--size WxH]
 
 The state drawn is step S of --at (default: the 80 % post-peak point, the
@@ -21,14 +21,13 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import crack_common as cc  # noqa: E402
-import crack_state as cs  # noqa: E402
+from softbond.paraview import crack_common as cc
+from softbond.paraview import crack_state as cs
 
 
 def parse_args(argv):
     p = argparse.ArgumentParser(
-        prog="render-cracks",
+        prog="softbond render",
         description="Render LIGGGHTS bond cracks (tensile blue, shear green) "
                     "as discs over faint particles to a PNG.")
     p.add_argument("run_dir", help="run directory with cracks.pvd / cracks_*.vtp "

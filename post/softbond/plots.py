@@ -2,8 +2,7 @@
 
 Import from a script in the repository:
 
-    sys.path.insert(0, os.path.join(REPO, "post"))
-    import study_plots as spl
+    from softbond import plots as spl
     figure, axes = spl.overlay(chi, ucs, ucs_sd, chi_paper, ucs_paper,
                                xlabel="chi (-)", ylabel="UCS (MPa)")
     spl.save(figure, "out/ucs_vs_chi", fmt="png", dpi=150)

@@ -9,7 +9,7 @@ import math
 import os
 import time
 
-import softbond_study as sb
+from softbond import engine as sb
 
 INF = float("inf")
 QUANTITIES = (("ucs_mpa", "UCS (MPa)"), ("uts_mpa", "UTS (MPa)"), ("ratio", "UCS/UTS"),

@@ -16,7 +16,7 @@ import os
 import platform
 import time
 
-import softbond_study as sb
+from softbond import engine as sb
 
 # quantity: (column, label, unit of the error, tests it is reported for)
 QUANTITIES = [

@@ -114,8 +114,8 @@ def bench5k(out):
     return loop
 
 
-def main():
-    out = sys.argv[1]
+def main(argv):
+    out = argv[0]
     parts = ("ucs100k-np2", "ucs12k-np1", "relax100k-np1", "relax12k-np2", "relax100k-np2")
     res = {p: load(out, p) for p in parts}
     for p in parts:
@@ -150,5 +150,3 @@ def main():
     else:
         print("MEMORY marginal missing")
 
-
-main()

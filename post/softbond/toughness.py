@@ -1,0 +1,245 @@
+"""examples/toughness/run: mode-I fracture toughness K_IC of the bonded-particle material.
+
+  examples/toughness/run [--tests scb,beam] [--scale quick|tiny] [--sizes small,large]
+      [--seeds N] [--jobs J]
+      [--material FILE|table1 ...] [--notch A] [--out DIR] [--report-only]
+
+For each material (default: Table 1 and examples/calibrate/berea-quick.in), specimen size
+and genesis seed: the ISRM semi-circular bend test (examples/lab/in.scb, half discs of
+diameter D = 36 and 54 mm, thickness D/2) and the notched beam in three-point bending
+(examples/lab/in.beam, height W = 10 and 15 mm, thickness W, length 5 W, span 4 W; --scale
+tiny: one size, D = 24 mm and W = 8 mm), with a
+straight notch of depth --notch x R (SCB) or x W (beam), default 0.5.  K_IC comes from the
+peak load by the formula of each method (post/softbond/fracture.py; doc/fracture_toughness.md),
+with the fracture process zone from the micro-cracks up to the peak.  Outputs in DIR (default
+out/toughness): results.csv, REPORT.md (K_IC per material, test and size, the size effect as
+the ratio of the large to the small specimen, the process zone, Irwin's length
+(K_IC / UTS)^2 with the UTS of the envelope study when it is there), and cracks_*.png
+(ParaView pictures of the crack path at the stop).  Resumable (post/softbond/engine.py).
+"""
+
+from softbond import repo
+import argparse
+import csv
+import os
+import subprocess
+import sys
+
+from softbond import engine as sb
+from softbond import fracture as kt
+
+PROG = "softbond toughness"
+CALIBRATED = os.path.join(sb.REPO, "examples", "calibrate", "berea-quick.in")
+# Specimens [m] per scale: SCB disc diameter (thickness D/2), beam height (thickness W,
+# length 5 W); tiny: the CI size, one size only.
+SIZES = {"quick": {"scb": {"small": 0.036, "large": 0.054}, "beam": {"small": 0.010, "large": 0.015}},
+         "tiny": {"scb": {"small": 0.024}, "beam": {"small": 0.008}}}
+TESTS = ("scb", "beam")
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
+    p.add_argument("--tests", default="scb,beam", help="scb,beam (both)")
+    p.add_argument("--sizes", help="small,large (both; tiny: small)")
+    p.add_argument("--scale", default="quick", help="quick | tiny (quick)")
+    p.add_argument("--seeds", type=int, default=1, help="genesis seeds 1..N (1)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="tests side by side")
+    p.add_argument("--material", action="append", help="material snippet or table1 (repeatable)")
+    p.add_argument("--notch", type=float, default=0.5, help="notch depth / R or W (0.5)")
+    p.add_argument("--out", default=os.path.join(sb.REPO, "out", "toughness"),
+                   help="output directory (out/toughness)")
+    p.add_argument("--report-only", action="store_true", help="write the outputs, run nothing")
+    a = p.parse_args(argv)
+    check_args(a)
+    return a
+
+
+def subset(option, text, allowed):
+    words = text.split(",")
+    bad = [w for w in words if w not in allowed]
+    if bad or not words:
+        sb.fail(PROG, "%s %s: %s is not accepted; accepted: %s"
+                % (option, text, bad[0] if bad else "''", ",".join(allowed)))
+    return words
+
+
+def check_args(a):
+    a.test_list = subset("--tests", a.tests, TESTS)
+    if a.scale not in SIZES:
+        sb.fail(PROG, "--scale %s is not accepted; accepted: quick | tiny" % a.scale)
+    allowed = tuple(SIZES[a.scale]["scb"])
+    a.sizes = a.sizes or ",".join(allowed)
+    a.size_list = subset("--sizes", a.sizes, allowed)
+    for name in ("seeds", "jobs"):
+        if getattr(a, name) < 1:
+            sb.fail(PROG, "--%s %d is not accepted; accepted: an integer >= 1"
+                    % (name, getattr(a, name)))
+    if not 0.2 <= a.notch <= 0.8:
+        sb.fail(PROG, "--notch %g is outside the accepted range [0.2, 0.8] (the SCB fit's a/R)"
+                % a.notch)
+    try:
+        a.materials = sb.read_materials(a.material or ["table1", CALIBRATED])
+    except sb.StudyError as e:
+        sb.fail(PROG, str(e))
+
+
+def sample_of(test, size_m, seed):
+    if test == "scb":
+        return sb.Sample("quick", seed, shape="disc", diameter=size_m)
+    return sb.Sample("quick", seed, shape="prism", width=5 * size_m, depth=size_m,
+                     height=size_m)
+
+
+def jobs_for(a):
+    jobs = []
+    for seed in range(1, a.seeds + 1):
+        for name, m in a.materials:
+            for test in a.test_list:
+                for size in a.size_list:
+                    v = dict(sb.BASELINE_VARS, **m)
+                    v["notchratio"] = a.notch
+                    size_m = SIZES[a.scale][test][size]
+                    point = {"material": name, "test": test, "size": size, "size_m": size_m,
+                             "seed": seed}
+                    jobs.append(sb.Job(test, sample_of(test, size_m, seed), v,
+                                       point=point, label="%s %s %s seed %d"
+                                       % (name, test, size, seed)))
+    return jobs
+
+
+def describe(job, res):
+    s = res.get("summary", {})
+    if s.get("kic_mpa_sqrt_m") is None or not sb.reached_post_peak(res):
+        return "%s: no K_IC (%s)" % (job.label, sb.failure_reason(res))
+    return "%s: K_IC %.4g MPa m^0.5 (P %.4g N)" % (job.label, s["kic_mpa_sqrt_m"],
+                                                   s["peak_load_n"])
+
+
+COLUMNS = ["material", "test", "size", "size_m", "seed", "kic_mpa_sqrt_m", "peak_load_n",
+           "notch_m", "ligament_m", "fpz_length_m", "fpz_width_m", "fpz_cracks",
+           "n_tensile_80", "n_shear_80", "n_particles", "n_bonds", "stop_reason", "reason",
+           "wall_s", "cpu_s"]
+
+
+def row_of(job, res):
+    s, t = res.get("summary", {}), res.get("test_json", {})
+    ok = sb.reached_post_peak(res) and s.get("kic_mpa_sqrt_m") is not None
+    row = dict(job.point)
+    for k in ("kic_mpa_sqrt_m", "peak_load_n", "notch_m", "ligament_m", "fpz_length_m",
+              "fpz_width_m", "fpz_cracks", "n_tensile_80", "n_shear_80"):
+        row[k] = s.get(k) if ok else None
+    row.update({"n_particles": t.get("n_particles"), "n_bonds": t.get("n_bonds"),
+                "stop_reason": res.get("stop", {}).get("stop_reason"),
+                "reason": sb.failure_reason(res), "wall_s": res.get("wall_s"),
+                "cpu_s": res.get("cpu_s")})
+    return row
+
+
+def mean(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
+def envelope_uts(path):
+    """{material: mean UTS [Pa]} from an envelope study's results.csv, if there is one."""
+    if not os.path.isfile(path):
+        return {}
+    with open(path) as f:
+        rows = [r for r in csv.DictReader(f) if r["test"] == "uts" and r["sigma3_mpa"]]
+    out = {}
+    for r in rows:
+        out.setdefault(r["envelope"], []).append(-float(r["sigma3_mpa"]) * 1e6)
+    return {k: sum(v) / len(v) for k, v in out.items()}
+
+
+def fmt(v, template="%.4g"):
+    return "–" if v is None else template % v
+
+
+def table(rows, uts):
+    out = ["| material | test | size | K_IC (MPa m^0.5) | P_max (N) | process zone: length, width (mm), cracks | (K_IC/UTS)^2 (mm) | seeds |",
+           "|---|---|---|---|---|---|---|---|"]
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["material"], r["test"], r["size"]), []).append(r)
+    for (m, t, size), g in sorted(groups.items()):
+        k = mean([r["kic_mpa_sqrt_m"] for r in g])
+        lch = kt.characteristic_length(k * 1e6, uts[m]) * 1e3 if k and m in uts else None
+        out.append("| %s | %s | %s (%g mm) | %s | %s | %s, %s, %s | %s | %d |" % (
+            m, t, size, 1e3 * g[0]["size_m"], fmt(k), fmt(mean([r["peak_load_n"] for r in g])),
+            fmt((mean([r["fpz_length_m"] for r in g]) or 0) * 1e3, "%.3g"),
+            fmt((mean([r["fpz_width_m"] for r in g]) or 0) * 1e3, "%.3g"),
+            fmt(mean([r["fpz_cracks"] for r in g]), "%.3g"), fmt(lch, "%.3g"),
+            sum(1 for r in g if r["kic_mpa_sqrt_m"] is not None)))
+    return out, groups
+
+
+def size_effect(groups):
+    out = []
+    for (m, t, size), g in sorted(groups.items()):
+        if size != "large" or (m, t, "small") not in groups:
+            continue
+        big = mean([r["kic_mpa_sqrt_m"] for r in g])
+        small = mean([r["kic_mpa_sqrt_m"] for r in groups[(m, t, "small")]])
+        if big and small:
+            out.append("- %s, %s: K_IC(large) / K_IC(small) = %.3f (sizes %g and %g mm)" % (
+                m, t, big / small, 1e3 * g[0]["size_m"], 1e3 * groups[(m, t, "small")][0]["size_m"]))
+    return out
+
+
+def pictures(a, study, jobs, results):
+    made = []
+    for j in jobs:
+        res = results.get(j.key)
+        if j.point["seed"] != 1 or not res or not sb.reached_post_peak(res):
+            continue
+        png = os.path.join(study.dir, "cracks_%s_%s_%s.png" % (j.point["material"], j.test,
+                                                               j.point["size"]))
+        cmd = [os.path.join(sb.REPO, "post", "render-cracks"),
+               os.path.join(study.dir, "runs", j.key), png, "--at", "stop", "--view", "front",
+               "--no-outline"]  # looking along the disc axis / the beam thickness (y)
+        if subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
+            made.append(os.path.basename(png))
+    return made
+
+
+def report(a, rows, uts, made):
+    lines = ["# Mode-I fracture toughness", "",
+             "`%s --tests %s --scale %s --sizes %s --seeds %d --notch %g`. K_IC from the peak load: SCB by "
+             "the ISRM suggested method, the notched beam by ASTM E399's geometry factor "
+             "(post/softbond/fracture.py). The process zone: the loading cracks up to the peak "
+             "ahead of the notch tip within half the ligament of the notch plane (length: 90th "
+             "percentile ahead of the tip; width: 5-95 %% range across). Irwin's length uses the "
+             "UTS of the envelope study (out/envelope/results.csv) where it is there."
+             % (PROG, a.tests, a.scale, a.sizes, a.seeds, a.notch), ""]
+    body, groups = table(rows, uts)
+    lines += body + ["", "## Size effect", ""] + (size_effect(groups) or ["- needs both sizes"])
+    failed = [r for r in rows if r["kic_mpa_sqrt_m"] is None]
+    if failed:
+        lines += ["", "## Tests without K_IC", ""] + [
+            "- %s %s %s seed %d: %s" % (r["material"], r["test"], r["size"], r["seed"],
+                                        r["reason"]) for r in failed]
+    if made:
+        lines += ["", "## Crack paths (ParaView, at the stop)", ""] + ["- `%s`" % m for m in made]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv):
+    a = parse_args(argv)
+    try:
+        study = sb.Study("toughness", a.out, jobs=a.jobs)
+    except sb.StudyError as e:
+        sb.fail(PROG, str(e))
+    jobs = jobs_for(a)
+    results = ({j.key: study.result(j) for j in jobs} if a.report_only
+               else study.run(jobs, describe))
+    rows = [row_of(j, results[j.key]) for j in jobs if results.get(j.key)]
+    sb.write_csv(os.path.join(study.dir, "results.csv"), rows, COLUMNS)
+    uts = envelope_uts(os.path.join(os.path.dirname(study.dir), "envelope", "results.csv"))
+    with open(os.path.join(study.dir, "REPORT.md"), "w") as f:
+        f.write(report(a, rows, uts, pictures(a, study, jobs, results)))
+    missing = sum(1 for j in jobs if not results.get(j.key))
+    print("%s: %s/REPORT.md, results.csv (%d tests, %d missing)"
+          % (PROG, study.dir, len(rows), missing))
+    return 1 if missing and not a.report_only else 0
+

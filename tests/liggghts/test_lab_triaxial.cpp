@@ -9,7 +9,7 @@
 //    to end, stop after the peak, and post/analyze-run writes summary.json;
 //  * the membrane applies the same loads on 1 and 2 MPI ranks.
 // The loading rate is raised (4 /s) to keep each run short; these are
-// machinery tests, not strength predictions (examples/lab/ENVELOPE.md).
+// machinery tests, not strength predictions (examples/envelope/RESULTS.md).
 #include <gtest/gtest.h>
 #include <unistd.h>
 

@@ -77,11 +77,7 @@ def _go_to_time(t):
         scene.AnimationTime = t
 
 
-def open_run(run_dir, view=None, state_file=None):
-    """Build the pipeline; returns dict of the main proxies."""
-    series = cc.find_crack_series(run_dir)
-    if not series:
-        raise RuntimeError("no cracks.pvd / cracks_*.vtp in %s" % run_dir)
+def _white_view(view):
     if view is None:
         view = pvs.GetActiveViewOrCreate("RenderView")
     pvs.SetActiveView(view)
@@ -89,10 +85,11 @@ def open_run(run_dir, view=None, state_file=None):
     if hasattr(view, "UseColorPaletteForBackground"):
         view.UseColorPaletteForBackground = 0
     cc.setup_lighting(view)
-    last_time = max(t for _, t, _ in series)
-    proxies = {"view": view}
+    return view
 
-    # -- cracks (time series) -------------------------------------------------
+
+def _show_cracks(run_dir, series, view, last_time):
+    """The crack time series as glyphs coloured by mode, with the legend."""
     pvd = run_dir if run_dir.endswith(".pvd") else os.path.join(run_dir, "cracks.pvd")
     if os.path.isfile(pvd):
         cracks = pvs.PVDReader(registrationName="cracks.pvd", FileName=pvd)
@@ -107,12 +104,13 @@ def open_run(run_dir, view=None, state_file=None):
     gdisp = pvs.Show(glyph, view)
     lut = cc.mode_lookup_table()
     cc.style_crack_display(gdisp, lut)
-    bar = pvs.GetScalarBar(lut, view)
-    cc.style_legend(bar)
+    cc.style_legend(pvs.GetScalarBar(lut, view))
     pvs.Hide(cracks, view)
-    proxies.update(cracks=cracks, crack_glyph=glyph)
+    return cracks, glyph
 
-    # -- per-step counts ------------------------------------------------------
+
+def _show_counts(cracks, view):
+    """Per-step counts of tensile and shear cracks, upper left."""
     ann = pvs.PythonAnnotation(registrationName="crack counts", Input=cracks)
     ann.ArrayAssociation = "Point Data"
     # NB: ParaView splits annotation expressions at ' and ' -- avoid it.
@@ -124,38 +122,50 @@ def open_run(run_dir, view=None, state_file=None):
     adisp.Color = [0.0, 0.0, 0.0]
     adisp.FontSize = 18
     adisp.WindowLocation = "Upper Left Corner"
-    proxies["annotation"] = ann
+    return ann
 
-    # -- particles (optional) ---------------------------------------------------
+
+def _show_particles(pfiles, series, view, last_time, state_file):
+    """The particle frames on the cracks' time axis, as faint spheres."""
+    ext = os.path.splitext(pfiles[0][1])[1]           # .vtk (or .vtp/.vtu)
+    pfiles = [f for f in pfiles if f[1].endswith(ext)]
+    if state_file:   # keep the series file next to the state file
+        pser = os.path.splitext(os.path.abspath(state_file))[0] + "_particles" + ext + ".series"
+    else:
+        pser = os.path.join(tempfile.mkdtemp(prefix="cracks_view_"),
+                            "particles" + ext + ".series")
+    _write_particle_series(pser, pfiles, cc.step_to_time_mapper(series))
+    particles = pvs.OpenDataFile(pser)
+    pvs.RenameSource("particles", particles)
+    particles.UpdatePipeline(last_time)
+    pglyph = cc.make_particle_glyph(particles)
+    pglyph.UpdatePipeline(last_time)
+    pdisp = pvs.Show(pglyph, view)
+    r = cc.particle_radius(particles)
+    cc.style_particle_display(
+        pdisp, cc.auto_particle_opacity(pglyph.GetDataInformation().GetBounds(), r, "iso"))
+    pvs.Hide(particles, view)
+    return particles, pglyph
+
+
+def open_run(run_dir, view=None, state_file=None):
+    """Build the pipeline; returns dict of the main proxies."""
+    series = cc.find_crack_series(run_dir)
+    if not series:
+        raise RuntimeError("no cracks.pvd / cracks_*.vtp in %s" % run_dir)
+    view = _white_view(view)
+    last_time = max(t for _, t, _ in series)
+    cracks, glyph = _show_cracks(run_dir, series, view, last_time)
+    proxies = {"view": view, "cracks": cracks, "crack_glyph": glyph,
+               "annotation": _show_counts(cracks, view)}
     pfiles = cc.find_particle_files(run_dir)
     if pfiles:
-        ext = os.path.splitext(pfiles[0][1])[1]           # .vtk (or .vtp/.vtu)
-        pfiles = [f for f in pfiles if f[1].endswith(ext)]
-        if state_file:   # keep the series file next to the state file
-            pser = os.path.splitext(os.path.abspath(state_file))[0] + \
-                "_particles" + ext + ".series"
-        else:
-            pser = os.path.join(tempfile.mkdtemp(prefix="cracks_view_"),
-                                "particles" + ext + ".series")
-        _write_particle_series(pser, pfiles, cc.step_to_time_mapper(series))
-        particles = pvs.OpenDataFile(pser)
-        pvs.RenameSource("particles", particles)
-        particles.UpdatePipeline(last_time)
-        pglyph = cc.make_particle_glyph(particles)
-        pglyph.UpdatePipeline(last_time)
-        pdisp = pvs.Show(pglyph, view)
-        r = cc.particle_radius(particles)
-        cc.style_particle_display(
-            pdisp, cc.auto_particle_opacity(pglyph.GetDataInformation().GetBounds(),
-                                            r, "iso"))
-        pvs.Hide(particles, view)
+        particles, pglyph = _show_particles(pfiles, series, view, last_time, state_file)
         proxies.update(particles=particles, particle_glyph=pglyph)
         bounds = pglyph.GetDataInformation().GetBounds()
     else:
         glyph.UpdatePipeline(last_time)
         bounds = glyph.GetDataInformation().GetBounds()
-
-    # -- time + camera ---------------------------------------------------------
     _go_to_time(last_time)
     if bounds[0] <= bounds[1]:
         cc.set_camera(view, bounds, "iso", 1.15)

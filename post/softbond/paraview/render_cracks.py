@@ -71,7 +71,11 @@ def parse_args(argv):
     p.add_argument("--no-outline", action="store_true",
                    help="no specimen outline")
     p.add_argument("--no-scale-bar", action="store_true", help="no scale bar")
-    a = p.parse_args(argv)
+    return check_args(p, p.parse_args(argv))
+
+
+def check_args(p, a):
+    """The option values argparse cannot check; `p.error` (exit 2) names a wrong one."""
     if a.zoom <= 0:
         p.error("--zoom must be > 0, got %g" % a.zoom)
     if a.size != "auto":

@@ -1,12 +1,12 @@
-"""examples/genesis/attribution: what makes our Berea specimen softer and its
+"""softbond attribution: what makes our Berea specimen softer and its
 UCS/UTS lower than Ma & Huang's?  One factor at a time, from the quick baseline.
 
-  examples/genesis/attribution [--seeds N] [--jobs J] [--out DIR] [--only FACTOR,...]
-      [--report-only] [--list]
+  softbond attribution [--seeds N] [--jobs J] [--out DIR] [--only FACTOR,...]
+      [--scale quick|tiny|paper] [--report-only] [--list]
 
 Every setting is a uniaxial compression and a direct tension test (Table 1
-parameters, chi = 6.67, tau/sigma = 21.33) on the quick cylinder (D 24 mm, H 48 mm)
-unless the factor changes the specimen.  For each run it reports E, nu, UCS, UTS and
+parameters, chi = 6.67, tau/sigma = 21.33) on the quick cylinder (D 24 mm, H 48 mm; --scale
+tiny: D 12 mm, for tests of the driver) unless the factor changes the specimen.  For each run it reports E, nu, UCS, UTS and
 their ratio, the porosity, ball-ball and bonded coordination the sample reached,
 and the share of bending in the failure stretch of the broken bonds,
 beta R|theta| / (delta_n + beta R|theta|) at the break (Eq. 1), in compression and
@@ -78,6 +78,7 @@ def parse_args(argv):
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="tests side by side")
     p.add_argument("--out", default=os.path.join(sb.REPO, "out"), help="output root (out)")
     p.add_argument("--only", help="comma-separated factors to run (see --list)")
+    p.add_argument("--scale", default="quick", help="specimen: quick | tiny | paper (quick)")
     p.add_argument("--extra", action="append", default=[],
                    help="an extra setting FACTOR:LABEL:sample|both|ucs|uts:NAME=VALUE[,...] "
                         "(repeatable), e.g. 'genesis:friction 0.3:sample:expand_friction=0.3'")
@@ -88,6 +89,8 @@ def parse_args(argv):
         sb.fail(PROG, "--seeds %d is not accepted; accepted: an integer >= 1" % a.seeds)
     if a.jobs < 1:
         sb.fail(PROG, "--jobs %d is not accepted; accepted: an integer >= 1" % a.jobs)
+    if a.scale not in sb.SCALES:
+        sb.fail(PROG, "--scale %s is not accepted; accepted: %s" % (a.scale, " | ".join(sb.SCALES)))
     a.settings = SETTINGS + [parse_extra(e) for e in a.extra]
     factors = sorted({s["factor"] for s in a.settings})
     if a.only:
@@ -120,7 +123,7 @@ def jobs_for(a):
         for s in a.settings:
             if s["seeds"] is not None and seed > s["seeds"]:
                 continue
-            sample = sb.Sample("quick", seed, **s["sample"])
+            sample = sb.Sample(a.scale, seed, **s["sample"])
             base = dict(sb.BASELINE_VARS)
             base.update(s["both"])
             point = {"factor": s["factor"], "setting": s["label"], "seed": seed}

@@ -1,6 +1,6 @@
-"""examples/berea/table2 RUN_DIR [RUN_DIR ...]: Ma & Huang's Table 2 beside our runs.
+"""softbond table2 RUN_DIR [RUN_DIR ...]: Ma & Huang's Table 2 beside our runs.
 
-Each RUN_DIR is an output directory of examples/berea/run-quick or run-paper (its
+Each RUN_DIR is an output directory of `softbond run` (examples/berea/run-quick, run-paper; its
 summary.json); the column title is the directory's name.  A run whose test did not
 reach its peak shows '-' for that strength.
 """

@@ -10,6 +10,12 @@ from softbond import engine as sb
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TOOLKIT = os.path.join(REPO, "bin", "softbond")
+# The older script names, each a wrapper of one subcommand.
+WRAPPERS = {"examples/genesis/make-sample": "sample", "post/analyze-run": "analyze",
+            "post/table3": "table3", "examples/calibrate/run": "calibrate",
+            "examples/reproduce/run": "reproduce", "examples/accuracy-cost/run": "accuracy-cost",
+            "examples/genesis/attribution": "attribution", "examples/envelope/run": "envelope",
+            "examples/toughness/run": "toughness"}
 # Subcommands whose --help needs pvbatch (render passes --help to the ParaView script).
 NEEDS_PARAVIEW = {"render"}
 
@@ -48,6 +54,15 @@ class CommandLine(unittest.TestCase):
                 rc, out, err = toolkit(name, "--help")
                 self.assertEqual(rc, 0, err)
                 self.assertIn("softbond %s" % name, out + err)
+
+    def test_the_older_script_names_run_their_subcommand(self):
+        for path, name in WRAPPERS.items():
+            with self.subTest(script=path):
+                proc = subprocess.run([os.path.join(REPO, path), "--help"],
+                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                      universal_newlines=True, timeout=120)
+                self.assertEqual(proc.returncode, 0, proc.stdout)
+                self.assertIn("usage: softbond %s" % name, proc.stdout)
 
     def test_every_subcommand_module_has_a_main(self):
         import importlib

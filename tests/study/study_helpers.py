@@ -8,9 +8,11 @@ import tempfile
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def run_driver(path, args, timeout=900):
-    """Runs examples/<path> with args; returns (exit code, stdout + stderr)."""
-    proc = subprocess.run([os.path.join(REPO, path)] + args, stdout=subprocess.PIPE,
+def run_driver(command, args, timeout=900):
+    """Runs `command` (a repository path and its first arguments, e.g. "bin/softbond
+    envelope") with args; returns (exit code, stdout + stderr)."""
+    words = command.split()
+    proc = subprocess.run([os.path.join(REPO, words[0])] + words[1:] + args, stdout=subprocess.PIPE,
                           stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
     return proc.returncode, proc.stdout
 

@@ -1,4 +1,4 @@
-"""examples/accuracy-cost/run: the tiny study (2 knobs x 2 settings on the CI
+"""softbond accuracy-cost: the tiny study (2 knobs x 2 settings on the CI
 specimen) end to end, its resumability, and the argument checks of the driver
 (presets, knobs, grids)."""
 
@@ -10,12 +10,12 @@ import tempfile
 import unittest
 
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-RUN = os.path.join(REPO, "examples", "accuracy-cost", "run")
+RUN = [os.path.join(REPO, "bin", "softbond"), "accuracy-cost"]
 PRESETS = os.path.join(REPO, "examples", "accuracy-cost", "presets.csv")
 
 
 def drive(*args):
-    return subprocess.run([RUN] + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+    return subprocess.run(RUN + list(args), stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                           universal_newlines=True)
 
 

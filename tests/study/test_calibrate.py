@@ -1,4 +1,4 @@
-"""examples/calibrate/run on a tiny specimen (D 12 mm, ~330 spheres, seed 1).
+"""softbond calibrate on a tiny specimen (D 12 mm, ~330 spheres, seed 1).
 
 Reachable target: the E, nu, UTS and UCS/UTS that the tiny specimen gave with
 E_c = Ebar_c = 26 GPa, kappa = 3, sigma_c = 18 MPa, chi = 4 (measured once, pinned
@@ -14,7 +14,7 @@ import unittest
 
 from study_helpers import run_driver, temp_dir
 
-DRIVER = "examples/calibrate/run"
+DRIVER = "bin/softbond calibrate"
 REACHABLE = ["--E", "15.05e9", "--nu", "0.2953", "--uts", "6.965e6", "--ratio", "8.10"]
 GRANITE = ["--E", "50e9", "--nu", "0.25", "--ucs", "150e6", "--uts", "9e6"]
 

@@ -1,4 +1,4 @@
-"""examples/envelope/run at tiny scale: three tests of the Table 1 material (triaxial at
+"""softbond envelope at tiny scale: three tests of the Table 1 material (triaxial at
 sigma3 = 0 and 10 MPa, direct tension), the outputs it promises, resumption and bad arguments.
 The fitted values of a 3-point envelope on a 330-sphere specimen are not a result; they are
 checked only for being the fit of the points the tests gave (the fit module has its own
@@ -10,7 +10,7 @@ import unittest
 
 from study_helpers import run_driver, temp_dir
 
-DRIVER = "examples/envelope/run"
+DRIVER = "bin/softbond envelope"
 ARGS = ["--scale", "tiny", "--seeds", "1", "--material", "table1", "--confining", "0,10",
         "--extension", "5"]
 

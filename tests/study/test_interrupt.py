@@ -85,7 +85,7 @@ class InterruptedDriversStopCleanly(unittest.TestCase):
 
     def test_make_sample_stops_its_liggghts_run(self):
         out_dir = os.path.join(temp_dir("interrupt-genesis-"), "sample")
-        cmd = [os.path.join(REPO, "examples", "genesis", "make-sample"), "--shape", "cylinder",
+        cmd = [os.path.join(REPO, "bin", "softbond"), "sample", "--shape", "cylinder",
                "--diameter", "0.012", "--height", "0.024", "--seed", "1", "--out", out_dir,
                "--exe", EXE]
         rc, out, seen = interrupt_when(cmd, "genesis.in")
@@ -93,7 +93,7 @@ class InterruptedDriversStopCleanly(unittest.TestCase):
 
     def test_study_driver_stops_its_runs_records_nothing_and_resumes(self):
         out = os.path.join(temp_dir("interrupt-reproduce-"), "study")  # samples: next to it
-        cmd = [os.path.join(REPO, "examples", "reproduce", "run"), "--study", "table3",
+        cmd = [os.path.join(REPO, "bin", "softbond"), "reproduce", "--study", "table3",
                "--chi", "6.67", "--scale", "tiny", "--seeds", "1", "--jobs", "2", "--out", out]
         resume = "interrupted; run the same command to resume"
         # during genesis (the engine -> make-sample -> LIGGGHTS)

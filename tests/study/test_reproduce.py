@@ -1,4 +1,4 @@
-"""examples/reproduce/run on a tiny specimen (D 12 mm, ~330 spheres, one seed):
+"""softbond reproduce on a tiny specimen (D 12 mm, ~330 spheres, one seed):
 the paper's qualitative findings must not regress, bad arguments must stop
 before any run, and a finished study must resume without running anything."""
 
@@ -7,7 +7,7 @@ import unittest
 
 from study_helpers import num, read_rows, run_driver, temp_dir
 
-DRIVER = "examples/reproduce/run"
+DRIVER = "bin/softbond reproduce"
 
 
 def point(rows, chi, varpi):

@@ -1,4 +1,4 @@
-"""examples/toughness/run at tiny scale (an SCB half disc of D = 24 mm and a notched beam of
+"""softbond toughness at tiny scale (an SCB half disc of D = 24 mm and a notched beam of
 W = 8 mm, Table 1): both reach a peak and stop past it, the K_IC of each row is the formula of
 its method applied to the row's peak load and the test's geometry (recomputed here), the
 report and pictures are written, a rerun runs nothing, bad arguments stop naming them."""
@@ -11,7 +11,7 @@ import unittest
 
 from study_helpers import run_driver, temp_dir
 
-DRIVER = "examples/toughness/run"
+DRIVER = "bin/softbond toughness"
 ARGS = ["--scale", "tiny", "--material", "table1", "--seeds", "1"]
 
 

@@ -31,11 +31,12 @@ SUBCOMMANDS = {
     "attribution": Subcommand("attribution", "one factor at a time from the quick baseline"),
     "envelope": Subcommand("envelope", "the failure envelope: Hoek-Brown and Mohr-Coulomb"),
     "toughness": Subcommand("toughness", "mode-I fracture toughness by SCB and notched beam"),
-    "benchmark": Subcommand("benchmark", "cost per bond-step against stock LIGGGHTS and YADE"),
-    "scale": Subcommand("scale", "100k-particle scaling on 1 and 2 ranks", False),
-    "scale-summary": Subcommand("scale_summary", "the SCALE and EFFICIENCY lines of a scale run",
-                                False),
+    "benchmark": Subcommand("benchmark", "cost per bond-step against stock LIGGGHTS and YADE",
+                            False),
+    "scale": Subcommand("scale", "100k-particle scaling on 1 and 2 ranks (--summary DIR)"),
 }
+# subcommands that became options of another: name -> the command line that replaces it
+MOVED = {"scale-summary": "softbond scale --summary DIR"}
 
 
 def usage() -> str:
@@ -53,6 +54,10 @@ def main(argv: Optional[List[str]] = None) -> int:
         return 0 if argv else 2
     name, rest = argv[0], argv[1:]
     sub = SUBCOMMANDS.get(name)
+    if name in MOVED:
+        sys.stderr.write("softbond: error: subcommand %r is not accepted; it is now `%s`\n"
+                         % (name, MOVED[name]))
+        return 2
     if sub is None:
         sys.stderr.write("softbond: error: subcommand %r is not accepted; accepted: %s\n"
                          % (name, " | ".join(SUBCOMMANDS)))

@@ -1,4 +1,5 @@
-# YADE JCFpm on the benchmark sample (driven by examples/benchmark/peers/run-yade).
+# YADE JCFpm on the benchmark sample (driven by `softbond benchmark --peers`,
+# post/softbond/benchmark_peers.py).
 #
 #   yade -n -x -j1 yade_jcfpm.py data=PACKING.data bonds=BONDS.txt gap=G \
 #        [steps=2000] [warm=200] [dt=1.45e-7] [v=0.02] [layer=0.003]

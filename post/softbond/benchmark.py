@@ -87,6 +87,7 @@ class Packing(NamedTuple):
 # ---------------------------------------------------------------------------------------
 
 def parse_args(argv: List[str]) -> argparse.Namespace:
+    """The options, checked (check_args)."""
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0],
                                 epilog="examples/benchmark/README.md")
     p.add_argument("--repeats", default="3", help="repeats of every run (3)")
@@ -139,6 +140,7 @@ def executable(option: str, path: str) -> str:
 
 
 def check_args(a: argparse.Namespace) -> None:
+    """Converts and checks every option; a wrong one stops with exit code 2 (fail)."""
     a.repeats = integer("--repeats", a.repeats, 1)
     a.steps = integer("--steps", a.steps, 1)
     a.warm = integer("--warm", a.warm, 0)
@@ -562,6 +564,8 @@ def append_line(path: str, line: str) -> None:
 
 
 def main(argv: List[str]) -> int:
+    """softbond benchmark: machine.txt, the packing, then the paired timing (--against) or
+    the timing, summary and table, the peers and the instruction counts."""
     a = parse_args(argv)
     t_start = time.time()
     out, exe = prepare(a)

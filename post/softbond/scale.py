@@ -62,6 +62,7 @@ PARTS = ("carve", "ucs100k-np2", "ucs12k-np1", "relax100k-np1", "relax12k-np2", 
 
 
 def parse_args(argv: List[str]) -> argparse.Namespace:
+    """The options, checked (check_args; --summary needs only a directory)."""
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0],
                                 epilog="examples/scale/README.md")
     p.add_argument("--rate", default="8", help="axial strain rate of the UCS tests [1/s] (8)")
@@ -81,6 +82,7 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
 
 
 def check_args(a: argparse.Namespace) -> None:
+    """--rate, --parts and --exe; a wrong one stops with exit code 2."""
     try:
         rate = float(a.rate)
     except ValueError:
@@ -242,6 +244,7 @@ def summarize(out: str, write: bool) -> int:
 
 
 def main(argv: List[str]) -> int:
+    """softbond scale: the frozen lab scenes, the packing, the parts in order, the summary."""
     a = parse_args(argv)
     if a.summary is not None:
         return summarize(a.summary, write=False)

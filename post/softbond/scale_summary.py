@@ -150,6 +150,7 @@ def strong_lines(out: str, res: Dict[str, Optional[Dict]]) -> List[str]:
 
 
 def weak_and_memory_lines(res: Dict[str, Optional[Dict]]) -> List[str]:
+    """The weak efficiency (12.5k on 1 rank to 100k on 2) and the marginal memory."""
     lines = []
     small, big, one = res["ucs12k-np1"], res["ucs100k-np2"], res["relax100k-np1"]
     if small and big:

@@ -91,6 +91,15 @@ class InterruptedDriversStopCleanly(unittest.TestCase):
         rc, out, seen = interrupt_when(cmd, "genesis.in")
         self.assert_clean_stop(rc, out, seen, "interrupted")
 
+    def test_benchmark_stops_its_two_rank_run(self):
+        tmp = temp_dir("interrupt-benchmark-")
+        cmd = [os.path.join(REPO, "examples", "benchmark", "run"), "--configs", "softbond-full",
+               "--repeats", "1", "--np", "2", "--steps", "100000000", "--warm", "0",
+               "--exe", EXE, "--cells", "4", "--out", os.path.join(tmp, "out"),
+               "--cache", os.path.join(tmp, "cache")]
+        rc, out, seen = interrupt_when(cmd, "bench.in")
+        self.assert_clean_stop(rc, out, seen, "interrupted")
+
     def test_study_driver_stops_its_runs_records_nothing_and_resumes(self):
         out = os.path.join(temp_dir("interrupt-reproduce-"), "study")  # samples: next to it
         cmd = [os.path.join(REPO, "examples", "reproduce", "run"), "--study", "table3",

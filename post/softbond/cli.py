@@ -35,8 +35,6 @@ SUBCOMMANDS = {
                             False),
     "scale": Subcommand("scale", "100k-particle scaling on 1 and 2 ranks (--summary DIR)"),
 }
-# subcommands that became options of another: name -> the command line that replaces it
-MOVED = {"scale-summary": "softbond scale --summary DIR"}
 
 
 def usage() -> str:
@@ -54,10 +52,6 @@ def main(argv: Optional[List[str]] = None) -> int:
         return 0 if argv else 2
     name, rest = argv[0], argv[1:]
     sub = SUBCOMMANDS.get(name)
-    if name in MOVED:
-        sys.stderr.write("softbond: error: subcommand %r is not accepted; it is now `%s`\n"
-                         % (name, MOVED[name]))
-        return 2
     if sub is None:
         sys.stderr.write("softbond: error: subcommand %r is not accepted; accepted: %s\n"
                          % (name, " | ".join(SUBCOMMANDS)))

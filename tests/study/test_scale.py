@@ -158,11 +158,6 @@ class ScaleRejectsBadArguments(unittest.TestCase):
             self.assertEqual(rc, 2, (args, text))
             self.assertIn("softbond scale: error: " + message, text)
 
-    def test_the_former_summary_subcommand_names_its_replacement(self):
-        rc, text = run_driver("bin/softbond", ["scale-summary", "out/scale"])
-        self.assertEqual(rc, 2, text)
-        self.assertIn("softbond scale --summary DIR", text)
-
 
 if __name__ == "__main__":
     unittest.main()

@@ -11,6 +11,7 @@ import os
 import re
 import warnings
 from dataclasses import dataclass
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -25,8 +26,11 @@ REPO = repo.REPO
 SCHEMA_HEADER = os.path.join(repo.CONTACT_MODELS, "softbond_crack_schema.h")
 RECORDS_HEADER = os.path.join(repo.CONTACT_MODELS, "softbond_records.h")
 
+# Columns of a CSV file (a curve, the cracks): column name -> values.
+Columns = Dict[str, np.ndarray]
 
-def crack_schema(path=SCHEMA_HEADER):
+
+def crack_schema(path: str = SCHEMA_HEADER) -> List[Dict[str, str]]:
     """The crack record's columns as fix softbond/cracks declares them: a list of dicts with
     name, unit, meaning, kind ("Integer" or "Real") and vtk (its VTK point array, "" if none)."""
     with open(path) as handle:
@@ -39,7 +43,7 @@ def crack_schema(path=SCHEMA_HEADER):
     return columns
 
 
-def crack_mode(name, path=RECORDS_HEADER):
+def crack_mode(name: str, path: str = RECORDS_HEADER) -> int:
     """The value of a CrackMode constant (kCrackTensile, kCrackShear) of softbond_records.h."""
     with open(path) as handle:
         m = re.search(r"\b%s\s*=\s*(\d+)" % name, handle.read())
@@ -48,7 +52,7 @@ def crack_mode(name, path=RECORDS_HEADER):
     return int(m.group(1))
 
 
-def crack_schema_markdown(columns=None):
+def crack_schema_markdown(columns: Optional[Sequence[Dict[str, str]]] = None) -> str:
     """The column table of doc/fix_softbond_cracks.md, generated from the crack schema."""
     rows = ["| column | meaning | unit |", "|--------|---------|------|"]
     for c in columns or crack_schema():
@@ -111,12 +115,14 @@ class Point:
     reached: bool = True
 
 
-def parse_float(text):
+def parse_float(text: str) -> float:
+    """The number in a CSV field; NaN for an empty field."""
     text = text.strip()
     return float(text) if text else math.nan
 
 
-def read_header(path):
+def read_header(path: str) -> List[str]:
+    """The column names: the first row that is not a # comment."""
     with open(path, newline="") as handle:
         for row in csv.reader(handle):
             if row and not row[0].lstrip().startswith("#"):
@@ -124,7 +130,7 @@ def read_header(path):
     raise ValueError(f"{path}: no header row")
 
 
-def read_values_slowly(path, width):
+def read_values_slowly(path: str, width: int) -> np.ndarray:
     """Row-by-row parser that also accepts empty fields (read as NaN)."""
     with open(path, newline="") as handle:
         rows = [row for row in csv.reader(handle)
@@ -137,7 +143,7 @@ def read_values_slowly(path, width):
                     dtype=float).reshape(-1, width)
 
 
-def read_values(path, width):
+def read_values(path: str, width: int) -> np.ndarray:
     """Numeric rows after the header; numpy's fast reader when it can."""
     try:
         with warnings.catch_warnings():
@@ -154,18 +160,20 @@ def read_values(path, width):
     return values
 
 
-def read_columns(path):
+def read_columns(path: str) -> Columns:
     """Read a comma-separated file with one header row into name -> array."""
     header = read_header(path)
     values = read_values(path, len(header))
     return {name: values[:, k] for k, name in enumerate(header)}
 
 
-def empty_cracks():
+def empty_cracks() -> Columns:
+    """The crack columns of a run without cracks: every column empty."""
     return {name: np.zeros(0) for name in CRACK_COLUMNS}
 
 
-def read_test_json(run_dir):
+def read_test_json(run_dir: str) -> Dict[str, Any]:
+    """The test.json object of run_dir; RunError if missing or not an object."""
     path = os.path.join(run_dir, "test.json")
     try:
         with open(path) as handle:
@@ -180,14 +188,16 @@ def read_test_json(run_dir):
     return test
 
 
-def check_test_name(test, run_dir):
+def check_test_name(test: Dict[str, Any], run_dir: str) -> None:
+    """Raise RunError unless test.json names one of KNOWN_TESTS."""
     name = test.get("test")
     if name not in KNOWN_TESTS:
         raise RunError(f"{run_dir}/test.json: unknown test {name!r}; known "
                        f"tests: {', '.join(KNOWN_TESTS)}")
 
 
-def read_curve(run_dir):
+def read_curve(run_dir: str) -> Columns:
+    """The columns of stress_strain.csv; RunError if missing, empty or incomplete."""
     path = os.path.join(run_dir, "stress_strain.csv")
     if not os.path.isfile(path):
         raise RunError(f"{run_dir}: no stress_strain.csv")
@@ -205,7 +215,8 @@ def read_curve(run_dir):
     return curve
 
 
-def read_cracks(run_dir):
+def read_cracks(run_dir: str) -> Columns:
+    """The loading cracks of cracks.csv; empty columns without the file."""
     path = os.path.join(run_dir, "cracks.csv")
     if not os.path.exists(path) or os.path.getsize(path) == 0:
         return empty_cracks()
@@ -218,7 +229,7 @@ def read_cracks(run_dir):
     return loading_cracks(cracks)
 
 
-def loading_cracks(cracks):
+def loading_cracks(cracks: Columns) -> Columns:
     """The cracks of the loading: the rows of phase 1 when the table has any (a lab test of
     fix softbond/labtest, whose phase-0 rows broke before loading), else all rows."""
     phase = cracks.get(PHASE)
@@ -228,7 +239,7 @@ def loading_cracks(cracks):
     return {name: values[keep] for name, values in cracks.items()}
 
 
-def load_run(run_dir):
+def load_run(run_dir: str) -> Run:
     """Load test.json, stress_strain.csv and (if present) cracks.csv.
 
     Raises RunError with a one-line message on a directory that is not a
@@ -241,13 +252,13 @@ def load_run(run_dir):
     return Run(run_dir, test, read_curve(run_dir), read_cracks(run_dir))
 
 
-def peak(curve):
+def peak(curve: Columns) -> Tuple[float, float, int]:
     """(peak stress, strain at peak, row index); first row of the maximum."""
     index = int(np.nanargmax(curve[STRESS]))
     return float(curve[STRESS][index]), float(curve[STRAIN][index]), index
 
 
-def column_at(curve, name, index, fraction=1.0):
+def column_at(curve: Columns, name: str, index: int, fraction: float = 1.0) -> float:
     """Column value a fraction of the way from row index-1 to row index."""
     column = curve[name]
     if fraction == 1.0:
@@ -256,14 +267,16 @@ def column_at(curve, name, index, fraction=1.0):
                                                  column[index - 1]))
 
 
-def point_at(curve, index, fraction=1.0, reached=True):
+def point_at(curve: Columns, index: int, fraction: float = 1.0,
+             reached: bool = True) -> Point:
+    """The Point a fraction of the way from row index-1 to row index."""
     return Point(column_at(curve, STRESS, index, fraction),
                  column_at(curve, STRAIN, index, fraction),
                  float(curve[STEP][index]),
                  index, fraction, reached)
 
 
-def crossing_point(curve, index, level):
+def crossing_point(curve: Columns, index: int, level: float) -> Point:
     """Point where the stress reaches level between rows index-1 and index."""
     if index == 0:
         return point_at(curve, 0)
@@ -272,7 +285,7 @@ def crossing_point(curve, index, level):
     return point_at(curve, index, float(fraction))
 
 
-def pre_peak_point(curve, fraction):
+def pre_peak_point(curve: Columns, fraction: float) -> Point:
     """Interpolated point where the stress first reaches fraction * peak."""
     peak_stress, _, peak_index = peak(curve)
     level = fraction * peak_stress
@@ -280,7 +293,7 @@ def pre_peak_point(curve, fraction):
     return crossing_point(curve, index, level)
 
 
-def stop_level(curve, peak_stress, fraction=0.8):
+def stop_level(curve: Columns, peak_stress: float, fraction: float = 0.8) -> float:
     """The post-peak level [Pa]: fraction * peak, or for a peak at or below zero (confined
     extension past the corner of the envelope: sigma3 compressive at failure) fraction of the
     rise from the first row, as fix softbond/labtest stops (contact_models/physics/
@@ -291,7 +304,7 @@ def stop_level(curve, peak_stress, fraction=0.8):
     return start + fraction * (peak_stress - start)
 
 
-def point_80_post_peak(curve, fraction=0.8):
+def point_80_post_peak(curve: Columns, fraction: float = 0.8) -> Point:
     """First post-peak crossing of stop_level (fraction * peak), interpolated.
 
     `index` and `step` are those of the first row after the peak with
@@ -307,7 +320,8 @@ def point_80_post_peak(curve, fraction=0.8):
     return crossing_point(curve, peak_index + 1 + int(below[0]), level)
 
 
-def pre_peak_window(curve, low, high, names=(STRAIN, STRESS)):
+def pre_peak_window(curve: Columns, low: float, high: float,
+                    names: Sequence[str] = (STRAIN, STRESS)) -> np.ndarray:
     """Mask of pre-peak rows with low*peak <= stress <= high*peak."""
     peak_stress, _, peak_index = peak(curve)
     stress = curve[STRESS]
@@ -318,29 +332,31 @@ def pre_peak_window(curve, low, high, names=(STRAIN, STRESS)):
     return mask
 
 
-def fitted_slope(x, y):
+def fitted_slope(x: np.ndarray, y: np.ndarray) -> float:
     """Least-squares slope of y against x; NaN with fewer than two points."""
     if len(x) < 2 or np.ptp(x) == 0:
         return math.nan
     return float(np.polyfit(x, y, 1)[0])
 
 
-def young_secant(curve):
+def young_secant(curve: Columns) -> float:
+    """Secant modulus at 50 % of the peak, Pa; NaN at zero strain."""
     half = pre_peak_point(curve, 0.5)
     return half.stress / half.strain if half.strain else math.nan
 
 
-def young_fit(curve, low=0.2, high=0.5):
+def young_fit(curve: Columns, low: float = 0.2, high: float = 0.5) -> float:
+    """Least-squares modulus over low-high of the pre-peak stress, Pa."""
     window = pre_peak_window(curve, low, high)
     return fitted_slope(curve[STRAIN][window], curve[STRESS][window])
 
 
-def young_modulus(curve):
+def young_modulus(curve: Columns) -> Tuple[float, float]:
     """(secant modulus at 50 % of peak, least-squares fit over 20-50 %), Pa."""
     return young_secant(curve), young_fit(curve)
 
 
-def axial_is_extension_positive(test):
+def axial_is_extension_positive(test: Dict[str, Any]) -> bool:
     """True when strain_axial is positive in extension for this test."""
     override = test.get("axial_positive")
     if override is not None:
@@ -348,16 +364,18 @@ def axial_is_extension_positive(test):
     return test.get("test") in AXIAL_EXTENSION_POSITIVE_TESTS
 
 
-def poisson_sign(test):
+def poisson_sign(test: Dict[str, Any]) -> float:
     """Factor turning strain_lateral / strain_axial into Poisson's ratio."""
     return -1.0 if axial_is_extension_positive(test) else 1.0
 
 
-def has_lateral(curve):
+def has_lateral(curve: Columns) -> bool:
+    """True when the curve has a strain_lateral column with a finite value."""
     return LATERAL in curve and bool(np.any(np.isfinite(curve[LATERAL])))
 
 
-def poisson_secant(curve, test):
+def poisson_secant(curve: Columns, test: Dict[str, Any]) -> Optional[float]:
+    """Poisson's ratio at 50 % of the peak; None without a lateral strain there."""
     half = pre_peak_point(curve, 0.5)
     lateral = column_at(curve, LATERAL, half.index, half.fraction)
     if not math.isfinite(lateral) or not half.strain:
@@ -365,33 +383,35 @@ def poisson_secant(curve, test):
     return poisson_sign(test) * lateral / half.strain
 
 
-def poisson_fit(curve, test, low=0.2, high=0.5):
+def poisson_fit(curve: Columns, test: Dict[str, Any], low: float = 0.2,
+                high: float = 0.5) -> Optional[float]:
+    """Least-squares Poisson's ratio over low-high of the peak; None below 2 rows."""
     window = pre_peak_window(curve, low, high, names=(STRAIN, LATERAL))
     slope = fitted_slope(curve[STRAIN][window], curve[LATERAL][window])
     return None if math.isnan(slope) else poisson_sign(test) * slope
 
 
-def poisson(curve, test):
+def poisson(curve: Columns, test: Dict[str, Any]) -> Tuple[Optional[float], Optional[float]]:
     """(secant at 50 % of peak, fit over 20-50 %); (None, None) w/o lateral."""
     if not has_lateral(curve):
         return None, None
     return poisson_secant(curve, test), poisson_fit(curve, test)
 
 
-def crack_counts(cracks, step):
+def crack_counts(cracks: Columns, step: float) -> Tuple[int, int]:
     """(n_tensile, n_shear) of cracks with crack step <= step."""
     modes = cracks["mode"][cracks["step"] <= step]
     return (int(np.count_nonzero(modes == MODE_TENSILE)),
             int(np.count_nonzero(modes == MODE_SHEAR)))
 
 
-def eta_pct(n_tensile, n_shear):
+def eta_pct(n_tensile: int, n_shear: int) -> Optional[float]:
     """Shear crack percentage 100*shear/(shear+tensile); None if no cracks."""
     total = n_tensile + n_shear
     return None if total == 0 else 100.0 * n_shear / total
 
 
-def orientation_deg(cracks):
+def orientation_deg(cracks: Columns) -> np.ndarray:
     """Angle between crack normal and horizontal plane, degrees in [0, 90]."""
     normals = np.column_stack([cracks["nx"], cracks["ny"], cracks["nz"]])
     lengths = np.linalg.norm(normals, axis=1)
@@ -400,7 +420,8 @@ def orientation_deg(cracks):
                     ANGLE_DECIMALS)
 
 
-def orientation_histogram(alpha_deg, modes, bin_width=10.0):
+def orientation_histogram(alpha_deg: np.ndarray, modes: np.ndarray, bin_width: float = 10.0
+                          ) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(edges, n_tensile, n_shear) over [0, 90].
 
     Bins are [lo, hi) except the last, which is [lo, 90] closed, so 0 deg
@@ -413,29 +434,31 @@ def orientation_histogram(alpha_deg, modes, bin_width=10.0):
     return edges, tensile, shear
 
 
-def cracks_up_to(cracks, step):
+def cracks_up_to(cracks: Columns, step: float) -> Columns:
     """Crack columns restricted to cracks with step <= step."""
     keep = cracks["step"] <= step
     return {name: column[keep] for name, column in cracks.items()}
 
 
-def crack_strains(curve, cracks):
+def crack_strains(curve: Columns, cracks: Columns) -> np.ndarray:
     """Axial strain at each crack, interpolated from the curve by step."""
     return np.interp(cracks["step"], curve[STEP], curve[STRAIN])
 
 
-def finite_or_none(value):
+def finite_or_none(value: Optional[float]) -> Optional[float]:
+    """value as a float; None when it is None, NaN or infinite."""
     if value is None or not math.isfinite(value):
         return None
     return float(value)
 
 
-def scaled(value, factor):
+def scaled(value: Optional[float], factor: float) -> Optional[float]:
+    """value * factor; None when value is None, NaN or infinite."""
     value = finite_or_none(value)
     return None if value is None else value * factor
 
 
-def fitted_line(x, y):
+def fitted_line(x: np.ndarray, y: np.ndarray) -> Tuple[float, float]:
     """(slope, intercept) of the least-squares line; NaNs below 2 points."""
     if len(x) < 2 or np.ptp(x) == 0:
         return math.nan, math.nan
@@ -443,14 +466,14 @@ def fitted_line(x, y):
     return float(slope), float(intercept)
 
 
-def with_stress(curve, stress):
+def with_stress(curve: Columns, stress: np.ndarray) -> Columns:
     """A copy of curve whose stress column is stress."""
     out = dict(curve)
     out[STRESS] = np.asarray(stress, dtype=float)
     return out
 
 
-def confining_pa(run):
+def confining_pa(run: Run) -> Optional[float]:
     """sigma3 of a triaxial run (sigma1 of an extension run), Pa, or None:
     test.json's confining_pa, else the mean of stress_lateral_pa."""
     value = run.test.get("confining_pa")
@@ -459,7 +482,7 @@ def confining_pa(run):
     return finite_or_none(value)
 
 
-def brazilian_stress(run):
+def brazilian_stress(run: Run) -> np.ndarray:
     """sigma_t = 2 P / (pi D t) from load_n, D and t of test.json; the
     stress_axial_pa column (already sigma_t) when one of them is missing."""
     diameter = run.test.get("diameter_m")
@@ -469,27 +492,27 @@ def brazilian_stress(run):
     return 2.0 * run.curve[LOAD] / (math.pi * diameter * thickness)
 
 
-def statistic_curve(run):
+def statistic_curve(run: Run) -> Columns:
     """The curve whose peak and 80 % point the statistics use."""
     if run.test.get("test") == "brazilian":
         return with_stress(run.curve, brazilian_stress(run))
     return run.curve
 
 
-def deviator_curve(run):
+def deviator_curve(run: Run) -> Columns:
     """Curve of the deviator q = sigma1 - sigma3 of a triaxial run."""
     if DEVIATOR in run.curve:
         return with_stress(run.curve, run.curve[DEVIATOR])
     return with_stress(run.curve, run.curve[STRESS] - (confining_pa(run) or 0))
 
 
-def rise_curve(curve):
+def rise_curve(curve: Columns) -> Columns:
     """Curve of the stress change from the first row (extension runs start
     at -sigma1 and rise to their peak)."""
     return with_stress(curve, curve[STRESS] - curve[STRESS][0])
 
 
-def seating_strain(curve, low=0.2, high=0.5):
+def seating_strain(curve: Columns, low: float = 0.2, high: float = 0.5) -> float:
     """Strain where the line fitted over low-high of the peak reaches zero
     stress: the strain taken up by seating before the linear part."""
     window = pre_peak_window(curve, low, high)
@@ -498,14 +521,15 @@ def seating_strain(curve, low=0.2, high=0.5):
     return -intercept / slope if slope else math.nan
 
 
-def lateral_at_strain(curve, strain):
+def lateral_at_strain(curve: Columns, strain: float) -> float:
     """Lateral strain interpolated at an axial strain before the peak."""
     _, _, peak_index = peak(curve)
     axial = curve[STRAIN][:peak_index + 1]
     return float(np.interp(strain, axial, curve[LATERAL][:peak_index + 1]))
 
 
-def seating_corrected_elastic(curve, test):
+def seating_corrected_elastic(curve: Columns, test: Dict[str, Any]
+                              ) -> Tuple[float, float, Optional[float], Optional[float], float]:
     """(E, E fit, nu, nu fit, seating strain) of a curve with a seating toe.
 
     E is the secant at 50 % of the peak measured from the corrected origin
@@ -526,14 +550,17 @@ def seating_corrected_elastic(curve, test):
     return young, young_fit(curve), nu, nu_fit, eps0
 
 
-def elastic_keys(young, fit, nu, nu_fit):
+def elastic_keys(young: float, fit: float, nu: Optional[float],
+                 nu_fit: Optional[float]) -> Dict[str, Optional[float]]:
+    """The summary's moduli (GPa) and Poisson's ratios; None where not finite."""
     return {"young_gpa": scaled(young, 1e-9),
             "young_fit_gpa": scaled(fit, 1e-9),
             "poisson": finite_or_none(nu),
             "poisson_fit": finite_or_none(nu_fit)}
 
 
-def uniaxial_keys(run, peak_stress):
+def uniaxial_keys(run: Run, peak_stress: float) -> Dict[str, Any]:
+    """The summary keys of a ucs or uts run: strength (MPa) and elastic keys."""
     secant, fit = young_modulus(run.curve)
     nu_secant, nu_fit = poisson(run.curve, run.test)
     keys = {STRENGTH_KEY[run.test["test"]]: peak_stress / 1e6}
@@ -541,7 +568,8 @@ def uniaxial_keys(run, peak_stress):
     return keys
 
 
-def brazilian_keys(run, peak_stress):
+def brazilian_keys(run: Run, peak_stress: float) -> Dict[str, Any]:
+    """The summary keys of a Brazilian run: bts_mpa, uts_mpa, size, peak load."""
     keys = {"bts_mpa": peak_stress / 1e6, "uts_mpa": peak_stress / 1e6,
             "diameter_m": run.test.get("diameter_m"),
             "thickness_m": run.test.get("thickness_m")}
@@ -550,7 +578,8 @@ def brazilian_keys(run, peak_stress):
     return keys
 
 
-def triaxial_keys(run, peak_stress):
+def triaxial_keys(run: Run, peak_stress: float) -> Dict[str, Any]:
+    """The summary keys of a triaxial run: sigma1, sigma3, deviator and elastic keys."""
     deviator = deviator_curve(run)
     sigma3 = confining_pa(run)
     keys = {"sigma1_peak_mpa": peak_stress / 1e6,
@@ -564,7 +593,8 @@ def triaxial_keys(run, peak_stress):
     return keys
 
 
-def extension_keys(run, peak_stress):
+def extension_keys(run: Run, peak_stress: float) -> Dict[str, Any]:
+    """The summary keys of an extension run: sigma3 at failure, sigma1, elastic keys."""
     rise = rise_curve(run.curve)
     secant, fit = young_modulus(rise)
     nu_secant, nu_fit = poisson(rise, run.test)
@@ -575,7 +605,7 @@ def extension_keys(run, peak_stress):
     return keys
 
 
-def toughness_keys(run, peak_stress):
+def toughness_keys(run: Run, peak_stress: float) -> Dict[str, Any]:
     """K_IC from the peak load of an SCB or notched-beam test, and its process zone: the
     loading cracks up to the peak ahead of the notch tip, within half the ligament of the
     notch plane (post/softbond/fracture.py, doc/fracture_toughness.md)."""
@@ -606,7 +636,7 @@ TEST_KEYS = {"ucs": uniaxial_keys, "uts": uniaxial_keys, "scb": toughness_keys,
              "extension": extension_keys}
 
 
-def curve_warnings(run, curve):
+def curve_warnings(run: Run, curve: Columns) -> List[str]:
     """Sentences about a curve that is probably not what the user meant."""
     stress = curve[STRESS]
     found = []
@@ -622,7 +652,7 @@ def curve_warnings(run, curve):
     return found
 
 
-def bending_share_stats(cracks, step):
+def bending_share_stats(cracks: Columns, step: float) -> Optional[Dict[str, Any]]:
     """Mean, quartiles and bending-dominated share (> 0.5) of the broken
     bonds' bending_share up to step; None without the column or cracks."""
     if BENDING_SHARE not in cracks:
@@ -645,7 +675,8 @@ def bending_share_stats(cracks, step):
             "mean_shear": by_mode["shear"]}
 
 
-def bending_share_histogram(cracks, step, bins=10):
+def bending_share_histogram(cracks: Columns, step: float, bins: int = 10
+                            ) -> Optional[Tuple[np.ndarray, np.ndarray]]:
     """(edges, counts) of bending_share in [0, 1] (last bin closed) of the
     broken bonds up to step; None without the column."""
     if BENDING_SHARE not in cracks:
@@ -656,7 +687,8 @@ def bending_share_histogram(cracks, step, bins=10):
     return edges, np.histogram(cracks[BENDING_SHARE][keep], bins=edges)[0]
 
 
-def bending_keys(cracks, peak_step, step_80):
+def bending_keys(cracks: Columns, peak_step: float, step_80: float) -> Dict[str, float]:
+    """The summary's bending_share keys at the peak and the 80 % point; {} without them."""
     keys = {}
     for suffix, step in (("peak", peak_step), ("80", step_80)):
         stats = bending_share_stats(cracks, step)
@@ -667,7 +699,7 @@ def bending_keys(cracks, peak_step, step_80):
     return keys
 
 
-def summarize(run):
+def summarize(run: Run) -> Dict[str, Any]:
     """The summary.json dictionary of a run (see post/README.md)."""
     curve, cracks = statistic_curve(run), run.cracks
     peak_stress, peak_strain, peak_index = peak(curve)
@@ -700,18 +732,18 @@ def summarize(run):
     return summary
 
 
-def strength_mpa(summary):
+def strength_mpa(summary: Dict[str, Any]) -> Optional[float]:
     """The peak strength of a summary, whichever key holds it."""
     return summary.get("ucs_mpa", summary.get("uts_mpa"))
 
 
-def volumetric_strain(curve, test):
+def volumetric_strain(curve: Columns, test: Dict[str, Any]) -> np.ndarray:
     """eps_v = eps_ax - 2 * sign * eps_lat, signed like strain_axial
     (sign = poisson_sign: lateral expansion reduces a compressive eps_v)."""
     return curve[STRAIN] - 2.0 * poisson_sign(test) * curve[LATERAL]
 
 
-def azimuth_deg(cracks):
+def azimuth_deg(cracks: Columns) -> np.ndarray:
     """Azimuth of the crack normal in the x-y plane, degrees in [0, 180):
     a normal and its opposite are one orientation."""
     azimuth = np.degrees(np.arctan2(cracks["ny"], cracks["nx"])) % 180.0

@@ -9,12 +9,14 @@ import csv
 import json
 import os
 import sys
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 
 import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -41,7 +43,8 @@ PEAK_NAME = {"ucs": "UCS", "uts": "UTS", "triaxial": "peak deviator",
              "scb": "peak load", "beam": "peak load"}
 
 
-def progress(message):
+def progress(message: str) -> None:
+    """Print message to stderr after the command's name."""
     print(f"analyze-run: {message}", file=sys.stderr, flush=True)
 
 
@@ -50,7 +53,8 @@ def _short(value):
     return f"{value:.4g}" if isinstance(value, (int, float)) else value
 
 
-def title_of(run):
+def title_of(run: sp.Run) -> str:
+    """The plot title of a run: test, chi, tau/sigma, confinement."""
     test = run.test
     extra = ""
     if test["test"] in ("triaxial", "extension") and \
@@ -61,18 +65,20 @@ def title_of(run):
             f"tau/sigma={_short(test.get('tau_over_sigma', '?'))}{extra}")
 
 
-def strain_label(test):
+def strain_label(test: str) -> str:
+    """The strain axis label of a test."""
     return STRAIN_LABEL.get(test, "axial strain (10$^{-3}$)")
 
 
-def plotted_curve(run):
+def plotted_curve(run: sp.Run) -> sp.Columns:
     """The curve drawn on the stress-strain plot of each test."""
     if run.test["test"] == "triaxial":
         return sp.deviator_curve(run)
     return sp.statistic_curve(run)
 
 
-def modulus_line(run, curve):
+def modulus_line(run: sp.Run, curve: sp.Columns
+                 ) -> Optional[Tuple[Tuple[float, float], Tuple[float, float], str]]:
     """((x0, x1), (y0, y1), label) of the modulus drawn, or None."""
     test = run.test["test"]
     if test in ("brazilian",) + sp.TOUGHNESS_TESTS:
@@ -88,7 +94,8 @@ def modulus_line(run, curve):
     return ((0.0, half.strain), (base, base + half.stress), "E: secant 50 %")
 
 
-def plot_strain_curves(axes, run, curve):
+def plot_strain_curves(axes: Axes, run: sp.Run, curve: sp.Columns) -> None:
+    """Draw the lateral and volumetric strain curves, if the run has them."""
     if not sp.has_lateral(curve):
         return
     axes.plot(curve[sp.LATERAL] * MILLI, curve[sp.STRESS] / 1e6, "k--",
@@ -100,7 +107,8 @@ def plot_strain_curves(axes, run, curve):
                   label="volumetric")
 
 
-def annotate_peak(axes, name, stress, strain):
+def annotate_peak(axes: Axes, name: str, stress: float, strain: float) -> None:
+    """Mark and label the peak (stress in Pa) on the stress-strain axes."""
     axes.plot(strain * MILLI, stress / 1e6, "ro", label="peak")
     axes.annotate(f"{name} = {stress / 1e6:.4g} MPa\nat strain {strain:.3e}",
                   (strain * MILLI, stress / 1e6), xytext=(0.97, 0.62),
@@ -110,7 +118,8 @@ def annotate_peak(axes, name, stress, strain):
                   bbox={"fc": "white", "ec": "r", "alpha": 0.85})
 
 
-def plot_stress_strain(run, path, fmt, dpi):
+def plot_stress_strain(run: sp.Run, path: str, fmt: str, dpi: int) -> str:
+    """Write the stress-strain plot; return its path."""
     stats = sp.statistic_curve(run)
     curve = plotted_curve(run)
     _, _, peak_index = sp.peak(stats)
@@ -138,12 +147,14 @@ def plot_stress_strain(run, path, fmt, dpi):
     return spl.save(figure, path, fmt, dpi)
 
 
-def cumulative_steps(strains):
+def cumulative_steps(strains: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """(sorted strains, 1..n): the cumulative crack count against strain."""
     ordered = np.sort(strains)
     return ordered, np.arange(1, len(ordered) + 1)
 
 
-def plot_cracks_vs_strain(run, path, fmt, dpi):
+def plot_cracks_vs_strain(run: sp.Run, path: str, fmt: str, dpi: int) -> str:
+    """Write the cumulative cracks against strain plot; return its path."""
     cracks, curve = run.cracks, sp.statistic_curve(run)
     strains = sp.crack_strains(curve, cracks)
     figure, axes = plt.subplots(figsize=(6.4, 4.8))
@@ -165,17 +176,20 @@ def plot_cracks_vs_strain(run, path, fmt, dpi):
     return spl.save(figure, path, fmt, dpi)
 
 
-def cracks_80(run):
+def cracks_80(run: sp.Run) -> sp.Columns:
+    """The run's cracks up to the 80 % post-peak point."""
     point80 = sp.point_80_post_peak(sp.statistic_curve(run))
     return sp.cracks_up_to(run.cracks, point80.step)
 
 
-def orientation_table(run):
+def orientation_table(run: sp.Run) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(edges, n_tensile, n_shear) of the crack dips up to 80 % post-peak."""
     cracks = cracks_80(run)
     return sp.orientation_histogram(sp.orientation_deg(cracks), cracks["mode"])
 
 
-def write_orientation_csv(table, path):
+def write_orientation_csv(table: Tuple[np.ndarray, np.ndarray, np.ndarray], path: str) -> None:
+    """Write crack_orientation.csv from an orientation_table."""
     edges, tensile, shear = table
     with open(path, "w", newline="") as handle:
         writer = csv.writer(handle)
@@ -185,7 +199,9 @@ def write_orientation_csv(table, path):
                              int(tensile[k]), int(shear[k])])
 
 
-def plot_orientation(run, table, path, fmt, dpi):
+def plot_orientation(run: sp.Run, table: Tuple[np.ndarray, np.ndarray, np.ndarray], path: str,
+                     fmt: str, dpi: int) -> str:
+    """Write the bar chart of an orientation_table; return its path."""
     edges, tensile, shear = table
     centres = (edges[:-1] + edges[1:]) / 2
     width = (edges[1] - edges[0]) * 0.4
@@ -203,7 +219,8 @@ def plot_orientation(run, table, path, fmt, dpi):
     return spl.save(figure, path, fmt, dpi)
 
 
-def plot_rose(run, path, fmt, dpi, normalise):
+def plot_rose(run: sp.Run, path: str, fmt: str, dpi: int, normalise: bool) -> str:
+    """Write the rose diagrams of crack dip and azimuth; return the path."""
     cracks = cracks_80(run)
     dip, azimuth = sp.orientation_deg(cracks), sp.azimuth_deg(cracks)
     counts = {mode: int(np.count_nonzero(cracks["mode"] == mode))
@@ -225,7 +242,7 @@ def plot_rose(run, path, fmt, dpi, normalise):
     return spl.save(figure, path, fmt, dpi)
 
 
-def write_bending_csv(run, summary, path):
+def write_bending_csv(run: sp.Run, summary: Dict[str, Any], path: str) -> bool:
     """bending_share.csv: the distribution at the peak and at 80 %."""
     at_peak = sp.bending_share_histogram(run.cracks, summary["peak_step"])
     if at_peak is None:
@@ -241,11 +258,13 @@ def write_bending_csv(run, summary, path):
     return True
 
 
-def text_or_dash(value, template):
+def text_or_dash(value: Optional[float], template: str) -> str:
+    """value formatted by template; '-' for None."""
     return "-" if value is None else template.format(value)
 
 
-def strength_lines(summary):
+def strength_lines(summary: Dict[str, Any]) -> List[str]:
+    """The report lines of the peak strength (or K_IC) of a summary."""
     test = summary["test"]
     at = f" at strain {summary['peak_strain']:.4e}"
     if test == "brazilian":
@@ -275,7 +294,8 @@ ELASTIC_NAME = {"triaxial": "secant 50 % of deviator from seating-corrected "
                 "extension": "secant 50 % of the rise from -sigma1"}
 
 
-def elastic_lines(summary):
+def elastic_lines(summary: Dict[str, Any]) -> List[str]:
+    """The report lines of the moduli and Poisson's ratios of a summary."""
     if summary["test"] in ("brazilian",) + sp.TOUGHNESS_TESTS:
         return []
     name = ELASTIC_NAME.get(summary["test"], "secant 50 %")
@@ -290,7 +310,8 @@ def elastic_lines(summary):
     return lines
 
 
-def bending_lines(run, summary):
+def bending_lines(run: sp.Run, summary: Dict[str, Any]) -> List[str]:
+    """The report lines of the bending share at the peak and at 80 %."""
     lines = []
     for label, step in (("peak", summary["peak_step"]),
                         ("80 %", summary["step_80"])):
@@ -307,7 +328,8 @@ def bending_lines(run, summary):
     return lines
 
 
-def report(run, summary):
+def report(run: sp.Run, summary: Dict[str, Any]) -> None:
+    """Print the run's summary to stdout."""
     lines = [f"run {run.path}: test={summary['test']} chi={summary['chi']} "
              f"tau/sigma={summary['tau_over_sigma']}"]
     lines += strength_lines(summary) + elastic_lines(summary)
@@ -333,7 +355,9 @@ def report(run, summary):
     print("\n".join(lines))
 
 
-def write_outputs(run, summary, out_dir, args):
+def write_outputs(run: sp.Run, summary: Dict[str, Any], out_dir: str,
+                  args: argparse.Namespace) -> None:
+    """Write summary.json, the plots and the tables into out_dir."""
     with open(os.path.join(out_dir, "summary.json"), "w") as handle:
         json.dump(summary, handle, indent=2)
         handle.write("\n")
@@ -356,7 +380,8 @@ def write_outputs(run, summary, out_dir, args):
         progress("wrote bending_share.csv")
 
 
-def analyze(args):
+def analyze(args: argparse.Namespace) -> None:
+    """Load, summarise and write the outputs of the run args.run_dir."""
     progress(f"loading {args.run_dir}")
     run = sp.load_run(args.run_dir)
     progress(f"{len(run.curve[sp.STEP])} curve rows, "
@@ -370,7 +395,8 @@ def analyze(args):
     report(run, summary)
 
 
-def positive_int(text):
+def positive_int(text: str) -> int:
+    """text as an integer > 0; ArgumentTypeError otherwise."""
     value = int(text)
     if value <= 0:
         raise argparse.ArgumentTypeError(f"must be a positive integer, got "
@@ -378,7 +404,8 @@ def positive_int(text):
     return value
 
 
-def parse_args(argv):
+def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
+    """The options of softbond analyze."""
     parser = argparse.ArgumentParser(
         prog="softbond analyze", description=__doc__.splitlines()[0])
     parser.add_argument("run_dir")
@@ -396,7 +423,8 @@ def parse_args(argv):
     return parser.parse_args(argv)
 
 
-def main(argv):
+def main(argv: Optional[Sequence[str]]) -> int:
+    """Exit code of softbond analyze: 0, or 2 on an unreadable run."""
     args = parse_args(argv)
     try:
         analyze(args)

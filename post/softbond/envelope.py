@@ -31,6 +31,7 @@ import math
 import os
 import subprocess
 import sys
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from softbond import engine as sb
 from softbond import envelope_fit as env
@@ -44,8 +45,12 @@ SERIES = {"chi": [0.0, 6.67, 20.0], "varpi": [3.33, 10.0, 21.33],
 TABLE1_VARPI = 21.33   # tau / sigma of Table 1 (320 / 15 MPa), as the paper rounds it
 MPA = 1e6
 
+# A test's result.json (engine.Study.result): its key, test, summary, stop, point, ...
+Result = Dict[str, Any]
 
-def parse_args(argv):
+
+def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
+    """The checked options of softbond envelope."""
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     p.add_argument("--study", default="envelope", help="envelope | series | all (envelope)")
     p.add_argument("--scale", default="quick", help="tiny | quick | paper (quick)")
@@ -64,7 +69,9 @@ def parse_args(argv):
     return a
 
 
-def mpa_list(option, text, default, low):
+def mpa_list(option: str, text: Optional[str], default: Sequence[float],
+             low: float) -> List[float]:
+    """The stresses [MPa] of a comma-separated option; default without it."""
     if text is None:
         return list(default)
     try:
@@ -78,7 +85,8 @@ def mpa_list(option, text, default, low):
     return values
 
 
-def check_args(a):
+def check_args(a: argparse.Namespace) -> None:
+    """Exit 2 on a bad option; add confining_mpa, extension_mpa and materials to a."""
     if a.study not in ("envelope", "series", "all"):
         sb.fail(PROG, "--study %s is not accepted; accepted: envelope | series | all" % a.study)
     if a.scale not in sb.SCALES:
@@ -99,7 +107,7 @@ def check_args(a):
 # The grid
 # ----------------------------------------------------------------------------
 
-def envelopes(a):
+def envelopes(a: argparse.Namespace) -> List[Tuple[str, Dict[str, Any], List[float], List[float]]]:
     """(name, scene vars, confining list, extension list) of every envelope to run."""
     out = []
     if a.study in ("envelope", "all"):
@@ -112,18 +120,19 @@ def envelopes(a):
     return out
 
 
-def series_members():
+def series_members() -> List[Tuple[float, float]]:
     """(chi, varpi) of the series: chi along Table 1's varpi, varpi along Table 1's chi."""
     chi0 = sb.TABLE1["chi"]
     return ([(c, TABLE1_VARPI) for c in SERIES["chi"]]
             + [(chi0, w) for w in SERIES["varpi"] if w != TABLE1_VARPI])
 
 
-def series_name(chi, varpi):
+def series_name(chi: float, varpi: float) -> str:
+    """The envelope name of a series member, e.g. chi6.67-varpi21.33."""
     return "chi%g-varpi%g" % (chi, varpi)
 
 
-def series_vars(chi, varpi):
+def series_vars(chi: float, varpi: float) -> Dict[str, float]:
     """Scene variables of a series member: only what differs from Table 1, so the Table 1
     member's tests are the table1 envelope's (same identity, run once)."""
     sigma, m = sb.TABLE1["sigma"], {}
@@ -134,7 +143,7 @@ def series_vars(chi, varpi):
     return m
 
 
-def max_strain(v, test, stress_mpa=None):
+def max_strain(v: Dict[str, Any], test: str, stress_mpa: Optional[float] = None) -> float:
     """Hard stop well past the peak: 3 x the bond failure strain sigma (1 + chi)/Eb and at
     least 3 % (1 % in tension and extension); in triaxial compression also sigma3 / 2 GPa (the
     peak strain grows with the confinement: 2.4 % at 100 MPa on the quick Table 1 cylinder)."""
@@ -145,7 +154,7 @@ def max_strain(v, test, stress_mpa=None):
     return max(0.03, 3.0 * bond, (stress_mpa or 0.0) / 2000.0)
 
 
-def jobs_for(a):
+def jobs_for(a: argparse.Namespace) -> List[sb.Job]:
     """Jobs in priority order: every envelope at seed 1, then at seed 2, ..."""
     jobs = []
     for seed in range(1, a.seeds + 1):
@@ -167,7 +176,8 @@ def jobs_for(a):
     return jobs
 
 
-def describe(job, res):
+def describe(job: sb.Job, res: Result) -> str:
+    """The progress line of a finished test: its strength, or why it has none."""
     p = point_of(res)
     if job.test == "brazilian" and sb.strength_mpa(res) is not None:
         return "%s: sigma_t %.4g MPa" % (job.label, sb.strength_mpa(res))
@@ -180,7 +190,7 @@ def describe(job, res):
 # Points and fits
 # ----------------------------------------------------------------------------
 
-def point_of(res):
+def point_of(res: Result) -> Optional[env.Point]:
     """The test's strength as (sigma3, sigma1) at failure [Pa], or None."""
     if sb.strength_mpa(res) is None:
         return None
@@ -195,7 +205,8 @@ def point_of(res):
     return None
 
 
-def fit_envelope(points, uts_pa):
+def fit_envelope(points: Sequence[env.Point], uts_pa: Optional[float]
+                 ) -> Dict[str, Dict[str, Any]]:
     """Both fits of one envelope's points, or the reason they cannot be made."""
     out = {}
     for name, fit in (("hb", lambda p: env.fit_hoek_brown(p)),
@@ -207,7 +218,8 @@ def fit_envelope(points, uts_pa):
     return out
 
 
-def results_by_envelope(jobs, results):
+def results_by_envelope(jobs: Sequence[sb.Job], results: Dict[str, Optional[Result]]
+                        ) -> Dict[str, List[Result]]:
     """{envelope name: [result, ...]} of the finished tests."""
     out = {}
     for j in jobs:
@@ -218,7 +230,7 @@ def results_by_envelope(jobs, results):
     return out
 
 
-def envelope_fits(results):
+def envelope_fits(results: Sequence[Result]) -> Dict[str, Any]:
     """Points, the pooled fits and the fits per seed of one envelope's results."""
     points = [p for p in (point_of(r) for r in results) if p is not None]
     uts = [-p.sigma3_pa for p in points if p.test == "uts"]
@@ -238,7 +250,8 @@ SPREAD_KEYS = (("mc", "phi_deg"), ("mc", "c_pa"), ("mc", "cutoff_pa"), ("mc", "o
                ("hb", "sigma_ci_pa"), ("hb", "m_i"))
 
 
-def spread_over_seeds(seeds):
+def spread_over_seeds(seeds: Dict[int, Dict[str, Dict[str, Any]]]
+                      ) -> Dict[Tuple[str, str], Tuple[float, Optional[float], int]]:
     """{(fit, key): (mean, sample sd or None, n)} over the seeds whose fit succeeded."""
     out = {}
     for fit, key in SPREAD_KEYS:
@@ -261,7 +274,8 @@ ROW_COLUMNS = ["envelope", "seed", "test", "stress_mpa", "sigma3_mpa", "sigma1_m
                "reason", "steps", "wall_s", "cpu_s"]
 
 
-def test_row(res):
+def test_row(res: Result) -> Dict[str, Any]:
+    """The results.csv row (ROW_COLUMNS) of one test."""
     p, s = point_of(res), res.get("summary", {})
     pt = res["point"]
     return {"envelope": pt["envelope"], "seed": pt["seed"], "test": pt["test"],
@@ -282,7 +296,8 @@ FIT_COLUMNS = ["envelope", "n_points", "phi_deg", "phi_sd_deg", "c_mpa", "cutoff
                "hb_rms_mpa", "uts_mpa", "seeds"]
 
 
-def fit_row(name, f):
+def fit_row(name: str, f: Dict[str, Any]) -> Dict[str, Any]:
+    """The fits.csv row (FIT_COLUMNS) of one envelope's envelope_fits."""
     mc, hb, sp = f["pooled"]["mc"], f["pooled"]["hb"], f["spread"]
 
     def get(d, key, scale=1.0):
@@ -311,14 +326,16 @@ PHI_MARGIN_DEG = 1.0       # agreement band around the paper's range
 PHI_SAME_DEG = 2.0         # "about the same"
 
 
-def mc_value(fits, name, key):
+def mc_value(fits: Dict[str, Dict[str, Any]], name: str, key: str) -> Optional[float]:
+    """A finite value of envelope name's pooled Mohr-Coulomb fit, or None."""
     f = fits.get(name)
     mc = f["pooled"].get("mc", {}) if f else {}
     v = mc.get(key)
     return v if v is not None and math.isfinite(v) else None
 
 
-def claim_cutoff(fits, name="table1"):
+def claim_cutoff(fits: Dict[str, Dict[str, Any]], name: str = "table1") -> Tuple[str, str]:
+    """(verdict, measured) of the claim that the cut-off holds to sigma1 = 60 MPa."""
     f = fits.get(name)
     if not f or "error" in f["pooled"]["mc"]:
         return "not run", "no Mohr-Coulomb fit of %s" % name
@@ -336,7 +353,8 @@ def claim_cutoff(fits, name="table1"):
                                                                     mc["omega_data"]))
 
 
-def claim_phi(fits, name="table1"):
+def claim_phi(fits: Dict[str, Dict[str, Any]], name: str = "table1") -> Tuple[str, str]:
+    """(verdict, measured) of the claim phi = 35-36 deg on Table 1."""
     phi = mc_value(fits, name, "phi_deg")
     if phi is None:
         return "not run", "no Mohr-Coulomb fit of %s" % name
@@ -346,7 +364,8 @@ def claim_phi(fits, name="table1"):
         phi, PHI_MARGIN_DEG)
 
 
-def claim_phi_chi0(fits):
+def claim_phi_chi0(fits: Dict[str, Dict[str, Any]]) -> Tuple[str, str]:
+    """(verdict, measured) of the claim that phi at chi = 0 is about that at 6.67."""
     a, b = mc_value(fits, "chi0-varpi21.33", "phi_deg"), mc_value(fits, "chi6.67-varpi21.33", "phi_deg")
     if a is None or b is None:
         return "not run", "needs the series envelopes chi 0 and 6.67 at varpi 21.33"
@@ -354,7 +373,9 @@ def claim_phi_chi0(fits):
         "phi = %.1f deg at chi 0 and %.1f deg at chi 6.67 (same within %g deg)" % (a, b, PHI_SAME_DEG))
 
 
-def claim_increasing(fits, names, key, what):
+def claim_increasing(fits: Dict[str, Dict[str, Any]], names: Sequence[str], key: str,
+                     what: str) -> Tuple[str, str]:
+    """(verdict, measured) of the claim that key rises along the envelopes names."""
     values = [mc_value(fits, n, key) for n in names]
     if any(v is None for v in values):
         return "not run", "needs the series envelopes %s" % ", ".join(names)
@@ -363,7 +384,8 @@ def claim_increasing(fits, names, key, what):
         key, ", ".join("%.3g" % v for v in values), what)
 
 
-def claims(fits):
+def claims(fits: Dict[str, Dict[str, Any]]) -> List[Tuple[str, Tuple[str, str]]]:
+    """(claim, (verdict, measured)) of each of the paper's claims."""
     chi_names = ["chi%g-varpi21.33" % c for c in SERIES["chi"]]
     out = [("The tension cut-off holds for sigma1 <= 60 MPa (Table 1)", claim_cutoff(fits)),
            ("phi is about 35-36 deg at chi = 6.67 with varpi >> 20 (Table 1, varpi 21.33)",
@@ -382,7 +404,8 @@ def claims(fits):
 # Figures
 # ----------------------------------------------------------------------------
 
-def plot_envelope(name, f, path):
+def plot_envelope(name: str, f: Dict[str, Any], path: str) -> str:
+    """Write the sigma1-sigma3 plot with both fits; return its path."""
     from softbond import plots as spl
     fig, ax = spl.plt.subplots(figsize=(6.4, 4.8))
     for seed in sorted({p.seed for p in f["points"]}):
@@ -413,7 +436,8 @@ def plot_envelope(name, f, path):
     return spl.save(fig, path)
 
 
-def plot_mohr(name, f, path):
+def plot_mohr(name: str, f: Dict[str, Any], path: str) -> str:
+    """Write the Mohr circles and the Mohr-Coulomb line; return the path."""
     from softbond import plots as spl
     mc = f["pooled"]["mc"]
     fig, ax = spl.plt.subplots(figsize=(6.4, 4.0))
@@ -437,7 +461,9 @@ def plot_mohr(name, f, path):
     return spl.save(fig, path)
 
 
-def plot_modes(name, results, run_dir_of, path):
+def plot_modes(name: str, results: Sequence[Result], run_dir_of: Callable[[Result], str],
+               path: str) -> str:
+    """Write the crack-mode shares and dips against confinement; return the path."""
     from softbond import analysis as sp
     from softbond import plots as spl
     rows = sorted((r for r in results if r["point"]["test"] in ("triaxial", "extension")
@@ -469,7 +495,8 @@ def plot_modes(name, results, run_dir_of, path):
     return spl.save(fig, path)
 
 
-def render_pictures(name, results, run_dir_of, out_dir):
+def render_pictures(name: str, results: Sequence[Result], run_dir_of: Callable[[Result], str],
+                    out_dir: str) -> List[Tuple[str, float, str]]:
     """ParaView pictures of the cracks at 80 % post-peak, lowest and highest sigma3 (seed 1)."""
     tri = sorted((r for r in results if r["point"]["test"] == "triaxial"
                   and r["point"]["seed"] == 1 and sb.strength_mpa(r) is not None),
@@ -487,11 +514,13 @@ def render_pictures(name, results, run_dir_of, out_dir):
 # Report
 # ----------------------------------------------------------------------------
 
-def fmt(v, digits=4):
+def fmt(v: Optional[float], digits: int = 4) -> str:
+    """v with digits significant digits; a dash for None."""
     return "–" if v is None else ("%.*g" % (digits, v))
 
 
-def fits_table(fit_rows):
+def fits_table(fit_rows: Sequence[Dict[str, Any]]) -> List[str]:
+    """The Markdown table of the fits.csv rows."""
     out = ["| envelope | points | φ (deg) | c (MPa) | cut-off T (MPa) | corner σ1* (MPa) | ω = σ1*/UTS | "
            "cut-off ends at σ1 (MPa) | ω from the data | MC rms (MPa) | σci (MPa) | m_i | "
            "HB rms (MPa) | UTS (MPa) | seeds |",
@@ -509,7 +538,8 @@ def fits_table(fit_rows):
     return out
 
 
-def residual_lines(name, f):
+def residual_lines(name: str, f: Dict[str, Any]) -> List[str]:
+    """The report lines of both fits' residuals of one envelope."""
     out = []
     for fit, label in (("hb", "Hoek-Brown (sigma1)"), ("mc", "Mohr-Coulomb with cut-off")):
         d = f["pooled"][fit]
@@ -522,7 +552,11 @@ def residual_lines(name, f):
     return out
 
 
-def report(a, fit_rows, fits, verdicts, pictures, rows):
+def report(a: argparse.Namespace, fit_rows: Sequence[Dict[str, Any]],
+           fits: Dict[str, Dict[str, Any]], verdicts: Sequence[Tuple[str, Tuple[str, str]]],
+           pictures: Dict[str, List[Tuple[str, float, str]]],
+           rows: Sequence[Dict[str, Any]]) -> str:
+    """The text of REPORT.md."""
     bts = [r for r in rows if r["test"] == "brazilian" and r["bts_mpa"] is not None]
     lines = ["# Failure envelope", "",
              "`%s` (scale %s, seeds 1..%d, %d tests finished, %d without a strength). Fits: "
@@ -554,7 +588,9 @@ def report(a, fit_rows, fits, verdicts, pictures, rows):
     return "\n".join(lines) + "\n"
 
 
-def write_outputs(a, study, jobs, results):
+def write_outputs(a: argparse.Namespace, study: sb.Study, jobs: Sequence[sb.Job],
+                  results: Dict[str, Optional[Result]]) -> List[Dict[str, Any]]:
+    """Write results.csv, fits.csv, the figures and REPORT.md; return the rows."""
     by_env = results_by_envelope(jobs, results)
     run_dir_of = lambda r: os.path.join(study.dir, "runs", r["key"])  # noqa: E731
     rows = [test_row(r) for name in by_env for r in by_env[name]]
@@ -575,7 +611,8 @@ def write_outputs(a, study, jobs, results):
     return rows
 
 
-def main(argv):
+def main(argv: Optional[Sequence[str]]) -> int:
+    """Exit code of softbond envelope: 1 when tests are missing after a run, else 0."""
     a = parse_args(argv)
     try:
         study = sb.Study("envelope", a.out, jobs=a.jobs)

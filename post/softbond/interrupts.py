@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import threading
+from typing import Any, Callable, List, Optional, Sequence
 
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, the shell's convention
 interrupted = threading.Event()
@@ -17,7 +18,7 @@ _lock = threading.Lock()
 _children = set()
 
 
-def start(cmd, **kwargs):
+def start(cmd: Sequence[str], **kwargs: Any) -> subprocess.Popen:
     """subprocess.Popen(cmd, **kwargs), terminated on an interrupt; call done() after its wait."""
     proc = subprocess.Popen(cmd, **kwargs)
     with _lock:
@@ -27,12 +28,14 @@ def start(cmd, **kwargs):
     return proc
 
 
-def done(proc):
+def done(proc: subprocess.Popen) -> None:
+    """Forget a child of start() once it has been waited for."""
     with _lock:
         _children.discard(proc)
 
 
-def terminate_children():
+def terminate_children() -> None:
+    """Terminate every child of start() not yet done()."""
     with _lock:
         procs = list(_children)
     for proc in procs:
@@ -50,7 +53,8 @@ def _on_signal(signum, frame):
         raise KeyboardInterrupt
 
 
-def run_main(main, argv, resumes=True):
+def run_main(main: Callable[[List[str]], Optional[int]], argv: List[str],
+             resumes: bool = True) -> Optional[int]:
     """main(argv)'s exit code; on SIGINT or SIGTERM 130 and the line "interrupted"
     ("interrupted; run the same command to resume" for a driver that resumes)."""
     signal.signal(signal.SIGINT, _on_signal)

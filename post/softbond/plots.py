@@ -12,12 +12,16 @@ window (Agg backend). Colours follow the crack pictures: tensile blue,
 shear green; our results black, the paper's red.
 """
 
+from typing import Optional, Sequence, Tuple, Union
+
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
 
 TENSILE_COLOUR = "tab:blue"
 SHEAR_COLOUR = "tab:green"
@@ -25,8 +29,11 @@ OURS_COLOUR = "black"
 PAPER_COLOUR = "tab:red"
 FORMATS = ("png", "pdf", "svg")
 
+# Values to plot: a list of numbers or a numpy array.
+ArrayLike = Union[Sequence[float], np.ndarray]
 
-def save(figure, path, fmt="png", dpi=150):
+
+def save(figure: Figure, path: str, fmt: str = "png", dpi: int = 150) -> str:
     """Write figure to path (its suffix replaced by .fmt); return the path."""
     if fmt not in FORMATS:
         raise ValueError(f"format {fmt!r}: accepted {', '.join(FORMATS)}")
@@ -39,9 +46,10 @@ def save(figure, path, fmt="png", dpi=150):
     return out
 
 
-def overlay(xs_ours, ys_ours, err_ours, xs_paper, ys_paper, xlabel="",
-            ylabel="", title="", label_ours="this model",
-            label_paper="Ma & Huang", axes=None):
+def overlay(xs_ours: ArrayLike, ys_ours: ArrayLike, err_ours: Optional[ArrayLike],
+            xs_paper: Optional[ArrayLike], ys_paper: Optional[ArrayLike], xlabel: str = "",
+            ylabel: str = "", title: str = "", label_ours: str = "this model",
+            label_paper: str = "Ma & Huang", axes: Optional[Axes] = None) -> Tuple[Figure, Axes]:
     """Our points (with error bars err_ours, or None) against the paper's.
 
     The paper's values are drawn as open red squares joined by a dashed
@@ -70,15 +78,17 @@ def _figure_and_axes(axes, polar=False):
     return plt.subplots(figsize=(6, 4.5), **kwargs)
 
 
-def rose_counts(angles_deg, span_deg, bin_deg):
+def rose_counts(angles_deg: ArrayLike, span_deg: float, bin_deg: float
+                ) -> Tuple[np.ndarray, np.ndarray]:
     """(edges in degrees, counts) of angles in [0, span_deg] in equal bins;
     the last bin is closed, as in softbond_post.orientation_histogram."""
     edges = np.arange(0.0, span_deg + bin_deg / 2, bin_deg)
     return edges, np.histogram(angles_deg, bins=edges)[0]
 
 
-def rose(axes, groups, span_deg=90.0, bin_deg=10.0, normalise=False,
-         mirror=False, title=""):
+def rose(axes: Axes, groups: Sequence[Tuple[ArrayLike, str, str]], span_deg: float = 90.0,
+         bin_deg: float = 10.0, normalise: bool = False, mirror: bool = False,
+         title: str = "") -> Axes:
     """Polar histogram (rose diagram) on polar axes.
 
     groups: list of (angles_deg, colour, label); each group's bars are

@@ -24,6 +24,7 @@ import csv
 import os
 import subprocess
 import sys
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from softbond import engine as sb
 from softbond import fracture as kt
@@ -37,7 +38,8 @@ SIZES = {"quick": {"scb": {"small": 0.036, "large": 0.054}, "beam": {"small": 0.
 TESTS = ("scb", "beam")
 
 
-def parse_args(argv):
+def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
+    """The checked options of softbond toughness."""
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     p.add_argument("--tests", default="scb,beam", help="scb,beam (both)")
     p.add_argument("--sizes", help="small,large (both; tiny: small)")
@@ -54,7 +56,8 @@ def parse_args(argv):
     return a
 
 
-def subset(option, text, allowed):
+def subset(option: str, text: str, allowed: Sequence[str]) -> List[str]:
+    """The comma-separated words of an option; exit 2 unless each is allowed."""
     words = text.split(",")
     bad = [w for w in words if w not in allowed]
     if bad or not words:
@@ -63,7 +66,8 @@ def subset(option, text, allowed):
     return words
 
 
-def check_args(a):
+def check_args(a: argparse.Namespace) -> None:
+    """Exit 2 on a bad option; add test_list, size_list and materials to a."""
     a.test_list = subset("--tests", a.tests, TESTS)
     if a.scale not in SIZES:
         sb.fail(PROG, "--scale %s is not accepted; accepted: quick | tiny" % a.scale)
@@ -83,14 +87,16 @@ def check_args(a):
         sb.fail(PROG, str(e))
 
 
-def sample_of(test, size_m, seed):
+def sample_of(test: str, size_m: float, seed: int) -> sb.Sample:
+    """The specimen of a test: an SCB disc of diameter size_m or a beam of height size_m."""
     if test == "scb":
         return sb.Sample("quick", seed, shape="disc", diameter=size_m)
     return sb.Sample("quick", seed, shape="prism", width=5 * size_m, depth=size_m,
                      height=size_m)
 
 
-def jobs_for(a):
+def jobs_for(a: argparse.Namespace) -> List[sb.Job]:
+    """The jobs of every seed, material, test and size."""
     jobs = []
     for seed in range(1, a.seeds + 1):
         for name, m in a.materials:
@@ -107,7 +113,8 @@ def jobs_for(a):
     return jobs
 
 
-def describe(job, res):
+def describe(job: sb.Job, res: Dict[str, Any]) -> str:
+    """The progress line of a finished test: its K_IC, or why it has none."""
     s = res.get("summary", {})
     if s.get("kic_mpa_sqrt_m") is None or not sb.reached_post_peak(res):
         return "%s: no K_IC (%s)" % (job.label, sb.failure_reason(res))
@@ -121,7 +128,8 @@ COLUMNS = ["material", "test", "size", "size_m", "seed", "kic_mpa_sqrt_m", "peak
            "wall_s", "cpu_s"]
 
 
-def row_of(job, res):
+def row_of(job: sb.Job, res: Dict[str, Any]) -> Dict[str, Any]:
+    """The results.csv row (COLUMNS) of one test."""
     s, t = res.get("summary", {}), res.get("test_json", {})
     ok = sb.reached_post_peak(res) and s.get("kic_mpa_sqrt_m") is not None
     row = dict(job.point)
@@ -135,12 +143,13 @@ def row_of(job, res):
     return row
 
 
-def mean(values):
+def mean(values: Sequence[Optional[float]]) -> Optional[float]:
+    """The mean of the values that are not None; None if there are none."""
     values = [v for v in values if v is not None]
     return sum(values) / len(values) if values else None
 
 
-def envelope_uts(path):
+def envelope_uts(path: str) -> Dict[str, float]:
     """{material: mean UTS [Pa]} from an envelope study's results.csv, if there is one."""
     if not os.path.isfile(path):
         return {}
@@ -152,11 +161,14 @@ def envelope_uts(path):
     return {k: sum(v) / len(v) for k, v in out.items()}
 
 
-def fmt(v, template="%.4g"):
+def fmt(v: Optional[float], template: str = "%.4g") -> str:
+    """v formatted by template; a dash for None."""
     return "–" if v is None else template % v
 
 
-def table(rows, uts):
+def table(rows: Sequence[Dict[str, Any]], uts: Dict[str, float]
+          ) -> Tuple[List[str], Dict[Tuple[str, str, str], List[Dict[str, Any]]]]:
+    """(Markdown table lines, rows grouped by (material, test, size))."""
     out = ["| material | test | size | K_IC (MPa m^0.5) | P_max (N) | process zone: length, width (mm), cracks | (K_IC/UTS)^2 (mm) | seeds |",
            "|---|---|---|---|---|---|---|---|"]
     groups = {}
@@ -174,7 +186,8 @@ def table(rows, uts):
     return out, groups
 
 
-def size_effect(groups):
+def size_effect(groups: Dict[Tuple[str, str, str], List[Dict[str, Any]]]) -> List[str]:
+    """The report lines of K_IC(large) / K_IC(small) per material and test."""
     out = []
     for (m, t, size), g in sorted(groups.items()):
         if size != "large" or (m, t, "small") not in groups:
@@ -187,7 +200,9 @@ def size_effect(groups):
     return out
 
 
-def pictures(a, study, jobs, results):
+def pictures(a: argparse.Namespace, study: sb.Study, jobs: Sequence[sb.Job],
+             results: Dict[str, Optional[Dict[str, Any]]]) -> List[str]:
+    """Render the crack path of each seed-1 test; return the PNG names made."""
     made = []
     for j in jobs:
         res = results.get(j.key)
@@ -203,7 +218,9 @@ def pictures(a, study, jobs, results):
     return made
 
 
-def report(a, rows, uts, made):
+def report(a: argparse.Namespace, rows: Sequence[Dict[str, Any]], uts: Dict[str, float],
+           made: Sequence[str]) -> str:
+    """The text of REPORT.md."""
     lines = ["# Mode-I fracture toughness", "",
              "`%s --tests %s --scale %s --sizes %s --seeds %d --notch %g`. K_IC from the peak load: SCB by "
              "the ISRM suggested method, the notched beam by ASTM E399's geometry factor "
@@ -224,7 +241,8 @@ def report(a, rows, uts, made):
     return "\n".join(lines) + "\n"
 
 
-def main(argv):
+def main(argv: Optional[Sequence[str]]) -> int:
+    """Exit code of softbond toughness: 1 when tests are missing after a run, else 0."""
     a = parse_args(argv)
     try:
         study = sb.Study("toughness", a.out, jobs=a.jobs)

@@ -18,6 +18,7 @@ import glob
 import os
 import re
 import xml.etree.ElementTree as ET
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 MODE_TENSILE = 1
 MODE_SHEAR = 2
@@ -43,7 +44,7 @@ def _step_from_name(path, regex):
     return int(m.group(1)) if m else None
 
 
-def find_crack_series(run_dir):
+def find_crack_series(run_dir: str) -> List[Tuple[int, float, str]]:
     """Return [(step, time, path), ...] sorted by step.
 
     ``cracks.pvd`` is authoritative when present (its ``timestep`` attribute,
@@ -83,7 +84,7 @@ def find_crack_series(run_dir):
     return series
 
 
-def find_particle_files(run_dir):
+def find_particle_files(run_dir: str) -> List[Tuple[int, str]]:
     """Return [(step, path), ...] of RUN_DIR/particles/particles_<step>.vtk
     (also .vtp/.vtu), sorted by step.  Other files there (e.g. LIGGGHTS
     bounding-box files) are ignored.  ``run_dir`` may be a .pvd path (its
@@ -101,7 +102,8 @@ def find_particle_files(run_dir):
     return files
 
 
-def closest_particle_file(files, step):
+def closest_particle_file(files: Sequence[Tuple[int, str]],
+                          step: Optional[float]) -> Optional[str]:
     """Particle file whose step is closest to ``step`` (ties: the earlier
     one); the last file when ``step`` is None; None when there are none."""
     if not files:
@@ -111,7 +113,8 @@ def closest_particle_file(files, step):
     return min(files, key=lambda f: (abs(f[0] - step), f[0]))[1]
 
 
-def step_to_time_mapper(series):
+def step_to_time_mapper(series: Sequence[Tuple[int, float, str]]
+                        ) -> Callable[[float], float]:
     """Function mapping a step number to the crack series' time value.
 
     Used to put particle files on the same time axis as cracks.pvd (whose
@@ -138,14 +141,15 @@ def step_to_time_mapper(series):
 # ParaView pipeline helpers (need paraview.simple)
 # --------------------------------------------------------------------------
 
-def point_array_names(proxy):
+def point_array_names(proxy: Any) -> List[str]:
+    """The names of the point arrays of a ParaView proxy's data."""
     info = proxy.GetDataInformation().DataInformation
     pinfo = info.GetPointDataInformation()
     return [pinfo.GetArrayInformation(i).GetName()
             for i in range(pinfo.GetNumberOfArrays())]
 
 
-def particle_radius(reader):
+def particle_radius(reader: Any) -> Optional[float]:
     """Typical particle radius (mid-range of the ``radius`` array), or None."""
     ainfo = reader.GetDataInformation().DataInformation \
         .GetPointDataInformation().GetArrayInformation("radius")
@@ -155,7 +159,8 @@ def particle_radius(reader):
     return 0.5 * (lo + hi) if hi > 0 else None
 
 
-def make_crack_glyph(source, resolution=24, arrays=None):
+def make_crack_glyph(source: Any, resolution: int = 24,
+                     arrays: Optional[Sequence[str]] = None) -> Any:
     """Cylinder glyphs as thin discs: radius = point array ``radius``,
     height = DISC_THICKNESS * radius, disc axis along ``normal``."""
     from paraview import simple as pvs
@@ -188,7 +193,8 @@ def _scale_by_radius(glyph, arrays):
         glyph.ScaleArray = ["POINTS", "No scale array"]
 
 
-def make_particle_glyph(source, arrays=None, resolution=12):
+def make_particle_glyph(source: Any, arrays: Optional[Sequence[str]] = None,
+                        resolution: int = 12) -> Any:
     """Sphere glyphs scaled by the particle ``radius`` point array."""
     from paraview import simple as pvs
     if arrays is None:
@@ -204,7 +210,7 @@ def make_particle_glyph(source, arrays=None, resolution=12):
     return g
 
 
-def mode_lookup_table(labels=None):
+def mode_lookup_table(labels: Optional[Dict[int, str]] = None) -> Any:
     """Categorical colour map for the ``mode`` array.
 
     ``labels``: {mode: legend text}; only these modes are listed in the
@@ -226,7 +232,7 @@ def mode_lookup_table(labels=None):
     return lut
 
 
-def setup_lighting(view):
+def setup_lighting(view: Any) -> None:
     """Headlight only (light at the camera) instead of ParaView's light kit:
     discs facing the camera get their full mode colour (0,0,1) / (0,0.7,0),
     oblique ones are shaded darker; no washed-out highlights.  Also turns
@@ -242,7 +248,8 @@ def setup_lighting(view):
         view.DepthPeeling = 0
 
 
-def style_crack_display(disp, lut):
+def style_crack_display(disp: Any, lut: Any) -> None:
+    """Colour a crack display by mode through lut, with some ambient light."""
     from paraview import simple as pvs
     pvs.ColorBy(disp, ("POINTS", "mode"))
     disp.LookupTable = lut
@@ -253,10 +260,8 @@ def style_crack_display(disp, lut):
     disp.Specular = 0.0
 
 
-def style_particle_display(disp, opacity=PARTICLE_OPACITY):
-    # Solid colour.  ColorBy(disp, None) raises "invalid association string
-    # 'NONE'" for LIGGGHTS's legacy files (field data, no active scalars), so
-    # the colour array is cleared directly.
+def style_particle_display(disp: Any, opacity: float = PARTICLE_OPACITY) -> None:
+    """Draw a particle display in solid light grey at the given opacity."""
     disp.ColorArrayName = ["POINTS", ""]
     disp.AmbientColor = list(PARTICLE_COLOR)
     disp.DiffuseColor = list(PARTICLE_COLOR)
@@ -264,7 +269,8 @@ def style_particle_display(disp, opacity=PARTICLE_OPACITY):
     disp.Specular = 0.0
 
 
-def style_legend(bar, title="crack mode"):
+def style_legend(bar: Any, title: str = "crack mode") -> None:
+    """Show a scalar bar in black text at the upper right corner."""
     bar.Title = title
     bar.ComponentTitle = ""
     bar.TitleColor = [0.0, 0.0, 0.0]
@@ -284,7 +290,8 @@ VIEW_DIRECTIONS = {
 }
 
 
-def set_camera(view, bounds, name="iso", zoom=1.0):
+def set_camera(view: Any, bounds: Sequence[float], name: str = "iso",
+               zoom: float = 1.0) -> None:
     """Point the camera at the centre of ``bounds`` from direction ``name``
     and fit the bounds into the view."""
     d, up = VIEW_DIRECTIONS[name]
@@ -302,8 +309,9 @@ def set_camera(view, bounds, name="iso", zoom=1.0):
         view.GetActiveCamera().Dolly(zoom)
 
 
-def auto_particle_opacity(bounds, radius, view_name="iso",
-                          base=PARTICLE_OPACITY, stack=PARTICLE_STACK_OPACITY):
+def auto_particle_opacity(bounds: Sequence[float], radius: Optional[float],
+                          view_name: str = "iso", base: float = PARTICLE_OPACITY,
+                          stack: float = PARTICLE_STACK_OPACITY) -> float:
     """Per-sphere opacity: ``base`` (0.1), lowered for thick specimens so
     that the L sphere layers along the viewing direction add up to at most
     ``stack``: 1 - (1 - a)**L <= stack.  L = longest chord of the specimen's

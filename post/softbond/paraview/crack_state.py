@@ -13,6 +13,7 @@ import json
 import math
 import os
 import sys
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -27,12 +28,18 @@ STATE_TEXT = {"peak": "peak", "80": "80 % post-peak", "stop": "stop"}
 # stop.json 'frames' keys of each state (written by the lab scenes).
 FRAME_KEYS = {"peak": "peak", "80": "post80", "stop": "stop"}
 
+# A point or direction (x, y, z), points as an (n, 3) array or a list of them, and the
+# specimen outline of specimen_shape: (centre, axis, diameter [m], length [m]).
+Vector = Union[Sequence[float], np.ndarray]
+Points = Union[np.ndarray, Sequence[Vector]]
+Shape = Tuple[List[float], Tuple[float, float, float], float, float]
+
 
 class StateError(Exception):
     """A state that cannot be found; the message is one line."""
 
 
-def read_json(path):
+def read_json(path: str) -> Dict[str, Any]:
     """The object in a JSON file; {} when there is no such file."""
     if not os.path.isfile(path):
         return {}
@@ -46,7 +53,7 @@ def read_json(path):
     return content
 
 
-def parse_at(text):
+def parse_at(text: str) -> Union[str, int]:
     """'peak', '80', 'stop' or a non-negative step number (int)."""
     if text in STATES:
         return text
@@ -60,7 +67,7 @@ def parse_at(text):
     return step
 
 
-def summary_steps(run_dir):
+def summary_steps(run_dir: str) -> Dict[str, int]:
     """{'peak': step, '80': step, 'stop': last row} from stress_strain.csv,
     or {} when the run cannot be analysed."""
     try:
@@ -74,7 +81,8 @@ def summary_steps(run_dir):
             "stop": int(curve[sp.STEP][-1])}
 
 
-def resolve_step(run_dir, at, last_frame_step=None):
+def resolve_step(run_dir: str, at: Union[str, int],
+                 last_frame_step: Optional[int] = None) -> Tuple[int, str]:
     """(step, text) of the state 'at' (see parse_at).
 
     Order: stop.json 'frames' (written by the scenes), then the curve
@@ -99,7 +107,7 @@ def resolve_step(run_dir, at, last_frame_step=None):
     return int(step), f"{STATE_TEXT[at]}, step {int(step)}"
 
 
-def csv_cracks(run_dir, step):
+def csv_cracks(run_dir: str, step: float) -> Optional[sp.Columns]:
     """Columns of the cracks.csv rows with step <= step, or None without
     cracks.csv."""
     path = os.path.join(run_dir, "cracks.csv")
@@ -111,14 +119,14 @@ def csv_cracks(run_dir, step):
     return sp.cracks_up_to(cracks, step)
 
 
-def mode_counts(modes):
+def mode_counts(modes: Vector) -> Dict[int, int]:
     """{mode: count} of an array of modes."""
     values, counts = np.unique(np.asarray(modes, dtype=int),
                                return_counts=True)
     return {int(v): int(c) for v, c in zip(values, counts)}
 
 
-def at_or_before(items, step):
+def at_or_before(items: Sequence[Tuple[Any, ...]], step: float) -> Optional[Tuple[Any, ...]]:
     """The item (step first) with the largest step <= step; the first item
     when all are later; None for no items."""
     if not items:
@@ -127,7 +135,7 @@ def at_or_before(items, step):
     return before[-1] if before else items[0]
 
 
-def nice_length(span):
+def nice_length(span: float) -> float:
     """A round scale-bar length (1, 2 or 5 x 10^k) of about span / 4."""
     target = span / 4.0
     if target <= 0:
@@ -139,21 +147,24 @@ def nice_length(span):
     return power
 
 
-def length_text(metres):
+def length_text(metres: float) -> str:
+    """A length in millimetres for the picture, e.g. '5 mm'."""
     return f"{metres * 1e3:g} mm"
 
 
-def specimen_axis(test):
+def specimen_axis(test: Dict[str, Any]) -> Tuple[float, float, float]:
     """Unit axis of the specimen: y for a Brazilian disc, z otherwise."""
     return (0.0, 1.0, 0.0) if test.get("test") == "brazilian" else \
         (0.0, 0.0, 1.0)
 
 
-def bounds_centre(bounds):
+def bounds_centre(bounds: Sequence[float]) -> List[float]:
+    """The centre [x, y, z] of bounds (xmin, xmax, ymin, ymax, zmin, zmax)."""
     return [0.5 * (bounds[2 * i] + bounds[2 * i + 1]) for i in range(3)]
 
 
-def specimen_shape(test, particle_bounds=None, centre_bounds=None):
+def specimen_shape(test: Dict[str, Any], particle_bounds: Optional[Sequence[float]] = None,
+                   centre_bounds: Optional[Sequence[float]] = None) -> Optional[Shape]:
     """(centre, axis, diameter, length) of the specimen outline.
 
     From the bounds of the particles drawn when given (the current,
@@ -183,7 +194,8 @@ def _basis(axis):
     return np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.0, 1.0])
 
 
-def outline_polylines(centre, axis, diameter, length, view_dir, n=96):
+def outline_polylines(centre: Vector, axis: Vector, diameter: float, length: float,
+                      view_dir: Vector, n: int = 96) -> List[np.ndarray]:
     """Polylines of a cylinder's outline seen from view_dir: its two end
     circles and the two generators on its silhouette."""
     centre, axis = np.asarray(centre, float), np.asarray(axis, float)
@@ -204,7 +216,7 @@ def outline_polylines(centre, axis, diameter, length, view_dir, n=96):
     return lines
 
 
-def view_basis(direction, up):
+def view_basis(direction: Vector, up: Vector) -> Tuple[np.ndarray, np.ndarray]:
     """(right, up) unit vectors of the image for a camera looking from
     direction (focal point to camera) with view-up up."""
     d = np.asarray(direction, float) / np.linalg.norm(direction)
@@ -213,8 +225,9 @@ def view_basis(direction, up):
     return right, np.cross(d, right)
 
 
-def fit_parallel(points, right, up, aspect, top=0.16, bottom=0.08,
-                 side=0.04):
+def fit_parallel(points: Points, right: np.ndarray, up: np.ndarray, aspect: float,
+                 top: float = 0.16, bottom: float = 0.08,
+                 side: float = 0.04) -> Tuple[float, float, float]:
     """(centre along right, centre along up, parallel scale) framing all
     points in an image of width / height = aspect, with headroom fractions
     of the points' height above (for the text) and below (for the scale-bar
@@ -227,7 +240,8 @@ def fit_parallel(points, right, up, aspect, top=0.16, bottom=0.08,
     return 0.5 * (x.min() + x.max()), 0.5 * (low + high), half
 
 
-def auto_size(points, right, up, height=AUTO_HEIGHT, reserve=0):
+def auto_size(points: Points, right: np.ndarray, up: np.ndarray, height: int = AUTO_HEIGHT,
+              reserve: int = 0) -> Tuple[int, int]:
     """(width, height) of an image the points fill (fit_parallel's
     headroom) with reserve pixels free on either side (for a legend), at
     AUTO_MIN_WIDTH to AUTO_MAX_WIDTH wide; width even."""
@@ -238,7 +252,8 @@ def auto_size(points, right, up, height=AUTO_HEIGHT, reserve=0):
     return min(AUTO_MAX_WIDTH, max(AUTO_MIN_WIDTH, width)), height
 
 
-def scale_bar(points, right, up, span):
+def scale_bar(points: Points, right: np.ndarray, up: np.ndarray, span: float
+              ) -> Tuple[np.ndarray, np.ndarray, float]:
     """(start, end, length) of a scale bar below the lower left of the
     points' image, about span / 4 long."""
     points = np.asarray(points, float)

@@ -25,6 +25,7 @@ Optional environment variables:
 import os
 import sys
 import tempfile
+from typing import Any, Dict, Optional
 
 from paraview import simple as pvs
 
@@ -148,7 +149,8 @@ def _show_particles(pfiles, series, view, last_time, state_file):
     return particles, pglyph
 
 
-def open_run(run_dir, view=None, state_file=None):
+def open_run(run_dir: str, view: Optional[Any] = None,
+             state_file: Optional[str] = None) -> Dict[str, Any]:
     """Build the pipeline; returns dict of the main proxies."""
     series = cc.find_crack_series(run_dir)
     if not series:
@@ -174,7 +176,8 @@ def open_run(run_dir, view=None, state_file=None):
     return proxies
 
 
-def main():
+def main() -> None:
+    """Open the run, then save the state file and the screenshot asked for."""
     run_dir = _run_dir()
     state = os.environ.get("CRACKS_SAVE_STATE")
     shot = os.environ.get("CRACKS_SCREENSHOT")

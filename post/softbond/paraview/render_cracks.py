@@ -20,12 +20,16 @@ specimen's outline, a scale bar and the mode counts.
 import argparse
 import os
 import sys
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
 
 from softbond.paraview import crack_common as cc
 from softbond.paraview import crack_state as cs
 
 
-def parse_args(argv):
+def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
+    """The checked options of softbond render."""
     p = argparse.ArgumentParser(
         prog="softbond render",
         description="Render LIGGGHTS bond cracks (tensile blue, shear green) "
@@ -74,7 +78,7 @@ def parse_args(argv):
     return check_args(p, p.parse_args(argv))
 
 
-def check_args(p, a):
+def check_args(p: argparse.ArgumentParser, a: argparse.Namespace) -> argparse.Namespace:
     """The option values argparse cannot check; `p.error` (exit 2) names a wrong one."""
     if a.zoom <= 0:
         p.error("--zoom must be > 0, got %g" % a.zoom)
@@ -94,7 +98,7 @@ def check_args(p, a):
     return a
 
 
-def requested_state(args):
+def requested_state(args: argparse.Namespace) -> Tuple[Union[str, int], bool]:
     """(state for crack_state.resolve_step, explicitly given?)."""
     if args.step is not None:
         return cs.parse_at(str(args.step)), True
@@ -105,7 +109,9 @@ def requested_state(args):
     return "80", False
 
 
-def resolve(run_dir, args, series):
+def resolve(run_dir: str, args: argparse.Namespace, series: Sequence[Tuple[int, float, str]]
+            ) -> Tuple[int, str]:
+    """(step, text) of the state asked for; the stop state when the default one is not found."""
     at, explicit = requested_state(args)
     last = series[-1][0] if series else None
     try:
@@ -117,7 +123,7 @@ def resolve(run_dir, args, series):
         return cs.resolve_step(run_dir, "stop", last)
 
 
-def read_cracks(path, max_step=None):
+def read_cracks(path: str, max_step: Optional[float] = None) -> Tuple[Any, Dict[int, int]]:
     """Read a crack .vtp into a clean vtkPolyData (points + one vertex per
     point + the crack arrays), optionally keeping only cracks with
     step <= max_step.  Returns (polydata, {mode: count})."""
@@ -168,7 +174,7 @@ def read_cracks(path, max_step=None):
     return out, counts
 
 
-def polydata_from_csv(cracks):
+def polydata_from_csv(cracks: Dict[str, np.ndarray]) -> Any:
     """vtkPolyData, one vertex per crack, arrays mode, normal, radius, step."""
     import numpy as np
     from vtkmodules.util.numpy_support import numpy_to_vtk
@@ -198,7 +204,8 @@ def polydata_from_csv(cracks):
     return out
 
 
-def crack_set(run_dir, args, series, step):
+def crack_set(run_dir: str, args: argparse.Namespace, series: Sequence[Tuple[int, float, str]],
+              step: int) -> Tuple[Any, Dict[int, int], str]:
     """(polydata, {mode: count}, source text) of the cracks at step."""
     from_csv = cs.csv_cracks(run_dir, step)
     use_csv = args.cracks == "csv" or (args.cracks == "auto"
@@ -227,7 +234,8 @@ def crack_set(run_dir, args, series, step):
     return polydata, counts, os.path.basename(frame[2])
 
 
-def new_view(args):
+def new_view(args: argparse.Namespace) -> Any:
+    """A new active render view: white, headlight only, axes if asked for."""
     from paraview import simple as pvs
     view = pvs.CreateView("RenderView")
     pvs.SetActiveView(view)
@@ -241,7 +249,8 @@ def new_view(args):
     return view
 
 
-def particle_path(run_dir, args, step):
+def particle_path(run_dir: str, args: argparse.Namespace, step: int) -> Optional[str]:
+    """The particle file to draw: --particles, or the frame at or before step; None for none."""
     if args.particles is None:
         chosen = cs.at_or_before(cc.find_particle_files(run_dir), step)
         return chosen[1] if chosen else None
@@ -250,7 +259,7 @@ def particle_path(run_dir, args, step):
     return os.path.abspath(args.particles)
 
 
-def show_particles(view, path, args):
+def show_particles(view: Any, path: str, args: argparse.Namespace) -> Optional[List[float]]:
     """Draw the particle file; return its bounds or None."""
     from paraview import simple as pvs
     reader = pvs.OpenDataFile(path)
@@ -274,7 +283,8 @@ def show_particles(view, path, args):
     return bounds
 
 
-def show_cracks(view, cracks, counts, args):
+def show_cracks(view: Any, cracks: Any, counts: Dict[int, int],
+                args: argparse.Namespace) -> Optional[List[float]]:
     """Draw the crack discs; return their bounds or None."""
     from paraview import simple as pvs
     if cracks.GetNumberOfPoints() == 0:
@@ -295,7 +305,8 @@ def show_cracks(view, cracks, counts, args):
     return list(glyph.GetDataInformation().GetBounds())
 
 
-def show_lines(view, lines, name, colour, width):
+def show_lines(view: Any, lines: Sequence[cs.Points], name: str, colour: Sequence[float],
+               width: float) -> List[cs.Vector]:
     """Draw polylines (arrays of points); return the points."""
     from paraview import simple as pvs
     from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkCellArray
@@ -318,19 +329,24 @@ def show_lines(view, lines, name, colour, width):
     return [p for line in lines for p in line]
 
 
-def box_corners(bounds):
+def box_corners(bounds: Sequence[float]) -> List[Tuple[float, float, float]]:
+    """The eight corners of bounds (xmin, xmax, ymin, ymax, zmin, zmax)."""
     return [(bounds[i], bounds[2 + j], bounds[4 + k])
             for i in (0, 1) for j in (0, 1) for k in (0, 1)]
 
 
-def outline(test, particle_bounds, crack_bounds, view_dir):
+def outline(test: Dict[str, Any], particle_bounds: Optional[Sequence[float]],
+            crack_bounds: Optional[Sequence[float]], view_dir: Sequence[float]
+            ) -> Tuple[Optional[List[np.ndarray]], Optional[cs.Shape]]:
+    """(outline polylines, specimen shape) of the specimen; (None, None) when unknown."""
     shape = cs.specimen_shape(test, particle_bounds, crack_bounds)
     if shape is None:
         return None, None
     return cs.outline_polylines(*shape, view_dir=view_dir), shape
 
 
-def show_scale_bar(view, points, right, up, span):
+def show_scale_bar(view: Any, points: cs.Points, right: np.ndarray, up: np.ndarray,
+                   span: float) -> Tuple[List[np.ndarray], float]:
     """Draw a scale bar below the points; return its end points and text."""
     from paraview import simple as pvs
     start, end, length = cs.scale_bar(points, right, up, span)
@@ -348,7 +364,8 @@ def show_scale_bar(view, points, right, up, span):
     return [start, end], length
 
 
-def show_text(view, lines):
+def show_text(view: Any, lines: Sequence[str]) -> None:
+    """Draw lines of text at the upper left corner."""
     from paraview import simple as pvs
     text = pvs.Text(registrationName="counts", Text="\n".join(lines))
     display = pvs.Show(text, view)
@@ -358,7 +375,8 @@ def show_text(view, lines):
     display.WindowLocation = "Upper Left Corner"
 
 
-def frame_camera(view, points, direction, up, args):
+def frame_camera(view: Any, points: cs.Points, direction: Sequence[float],
+                 up: Sequence[float], args: argparse.Namespace) -> None:
     """Parallel projection filling the image with the points."""
     import numpy as np
     right, image_up = cs.view_basis(direction, up)
@@ -380,7 +398,9 @@ def frame_camera(view, points, direction, up, args):
     view.CameraParallelScale = half / args.zoom
 
 
-def counts_lines(args, state_text, counts, n_cracks, source, scale):
+def counts_lines(args: argparse.Namespace, state_text: str, counts: Dict[int, int], n_cracks: int,
+                 source: str, scale: Optional[float]) -> List[str]:
+    """The text lines of the picture: title, state, crack counts, scale bar, source."""
     n_t = counts.get(cc.MODE_TENSILE, 0)
     n_s = counts.get(cc.MODE_SHEAR, 0)
     lines = [args.title] if args.title else []
@@ -395,7 +415,9 @@ def counts_lines(args, state_text, counts, n_cracks, source, scale):
     return lines
 
 
-def draw_frame(view, args, test, particle_bounds, crack_bounds):
+def draw_frame(view: Any, args: argparse.Namespace, test: Dict[str, Any],
+               particle_bounds: Optional[Sequence[float]], crack_bounds: Optional[Sequence[float]]
+               ) -> Tuple[List[cs.Vector], Optional[float]]:
     """Draw the outline and the scale bar; return (points to frame, scale
     bar length or None)."""
     direction, up = cc.VIEW_DIRECTIONS[args.view]
@@ -418,7 +440,8 @@ def draw_frame(view, args, test, particle_bounds, crack_bounds):
     return list(points) + bar, scale
 
 
-def main(argv):
+def main(argv: Optional[Sequence[str]]) -> int:
+    """Exit code of softbond render: 0, or 2 on a missing run or state."""
     args = parse_args(argv)
     from paraview import simple as pvs
 

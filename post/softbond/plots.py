@@ -29,8 +29,9 @@ OURS_COLOUR = "black"
 PAPER_COLOUR = "tab:red"
 FORMATS = ("png", "pdf", "svg")
 
-# Values to plot: a list of numbers or a numpy array.
+# Values to plot: a list of numbers or a numpy array; a colour: a name or an RGB(A) tuple.
 ArrayLike = Union[Sequence[float], np.ndarray]
+Colour = Union[str, Tuple[float, ...]]
 
 
 def save(figure: Figure, path: str, fmt: str = "png", dpi: int = 150) -> str:
@@ -86,7 +87,7 @@ def rose_counts(angles_deg: ArrayLike, span_deg: float, bin_deg: float
     return edges, np.histogram(angles_deg, bins=edges)[0]
 
 
-def rose(axes: Axes, groups: Sequence[Tuple[ArrayLike, str, str]], span_deg: float = 90.0,
+def rose(axes: Axes, groups: Sequence[Tuple[ArrayLike, Colour, str]], span_deg: float = 90.0,
          bin_deg: float = 10.0, normalise: bool = False, mirror: bool = False,
          title: str = "") -> Axes:
     """Polar histogram (rose diagram) on polar axes.

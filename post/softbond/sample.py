@@ -28,7 +28,6 @@ Procedure
 Only the Python standard library is used.
 """
 
-from softbond import repo
 import argparse
 import collections
 import copy
@@ -41,11 +40,14 @@ import shutil
 import subprocess
 import sys
 import time
+from typing import Any, Dict, List, Optional, Tuple
+
+from softbond import interrupts, point_contact, repo
 
 HERE = repo.GENESIS
 REPO = repo.REPO
 DEFAULT_EXE = os.path.join(REPO, "build", "liggghts-softbond")
-from softbond import interrupts
+Atom = Tuple[int, float, float, float, float]   # id, radius [m], x, y, z [m]
 FOUR_THIRDS_PI = 4.0 * math.pi / 3.0
 RELAX_DT_FRACTION = 0.46  # time step of the bonded relaxation: fraction of the critical step [-]
 
@@ -59,7 +61,7 @@ def fail(msg):
 # Command line
 # ----------------------------------------------------------------------------
 
-def parse_args(argv):
+def parse_args(argv: List[str]) -> argparse.Namespace:
     p = argparse.ArgumentParser(
         prog="softbond sample",
         description="Seeded sample genesis for the softbond LIGGGHTS extension "
@@ -328,7 +330,7 @@ def write_init_data(path, pos, rad, density, vessel, margin,
 # Step 5: measurements on sample.data
 # ----------------------------------------------------------------------------
 
-def read_data(path):
+def read_data(path: str) -> List[Atom]:
     """Atoms of a granular write_data file: list of (id, radius, x, y, z)."""
     atoms = []
     with open(path) as f:
@@ -375,11 +377,6 @@ def neighbour_pairs(atoms):
                 yield k, m, math.sqrt((x - x2) ** 2 + (y - y2) ** 2 + (z - z2) ** 2)
 
 
-def kn_ball_ball(r1, r2, Ec):
-    """pfc/linear normal stiffness [N/m]: pi min(R1,R2)^2 E_c / (R1 + R2)."""
-    return math.pi * min(r1, r2) ** 2 * Ec / (r1 + r2)
-
-
 def coordination_without(nbr, keep):
     """Mean ball-ball coordination among the kept particles (contacts between kept ones)."""
     n = sum(keep)
@@ -417,49 +414,65 @@ def region_solid_volume(atoms, region):
     return v
 
 
-def measure(atoms, vessel, bond_gap, Ec, walls=True, interior_offset=None):
-    """Porosity (overlaps subtracted), contact counts, Z variants, floaters, bond
-    candidates and the isotropic contact (Love) stress.  walls=False: the
-    specimen is free (after the relaxation), nothing touches a wall."""
-    n = len(atoms)
-    nbr = [[] for _ in range(n)]
-    nwall = [0] * n
-    v_sph = v_lens = v_out = 0.0
-    bonds = 0
-    trace_fd = 0.0  # sum over contacts of F_n x arm [N m], compression positive
+class ContactCensus:
+    """Contacts of a packing and the volumes and stress sums they give."""
+
+    def __init__(self, n):
+        self.nbr = [[] for _ in range(n)]   # ball-ball contact partners of each atom
+        self.nwall = [0] * n                # wall contacts of each atom
+        self.v_sph = 0.0                    # sphere volume [m3]
+        self.v_lens = 0.0                   # ball-ball overlap volume [m3]
+        self.v_out = 0.0                    # sphere volume beyond the vessel walls [m3]
+        self.bonds = 0                      # pairs within the bond gap
+        self.trace_fd = 0.0  # sum over contacts of F_n x arm [N m], compression positive
+
+
+def add_wall_contacts(census, atoms, vessel, modulus_pa, walls):
+    """Sphere volumes, the parts beyond the walls and, with walls=True, the wall contacts."""
     for k, (_, r, x, y, z) in enumerate(atoms):
-        v_sph += FOUR_THIRDS_PI * r ** 3
+        census.v_sph += FOUR_THIRDS_PI * r ** 3
         for name, gap in vessel.wall_gaps(x, y, z):
             if gap < r:
                 # parts outside a plane wall; the cylinder wall is treated as a
                 # plane (the error is of order (overlap / vessel radius))
-                v_out += cap_volume(r, gap)
+                census.v_out += cap_volume(r, gap)
                 if walls and name not in vessel.free:
-                    nwall[k] += 1
-                    trace_fd += math.pi * r * Ec * (r - gap) * gap  # wall kn = pi R E_c
+                    census.nwall[k] += 1
+                    census.trace_fd += (point_contact.kn_ball_wall(r, modulus_pa)
+                                        * (r - gap) * gap)
+
+
+def add_ball_contacts(census, atoms, bond_gap, modulus_pa):
+    """Ball-ball contacts, their overlap volumes and the pairs within the bond gap."""
     for k, m, d in neighbour_pairs(atoms):
         r, r2 = atoms[k][1], atoms[m][1]
         if d < r + r2:
-            nbr[k].append(m)
-            nbr[m].append(k)
-            v_lens += lens_volume(r, r2, d)
-            trace_fd += kn_ball_ball(r, r2, Ec) * (r + r2 - d) * d
+            census.nbr[k].append(m)
+            census.nbr[m].append(k)
+            census.v_lens += lens_volume(r, r2, d)
+            census.trace_fd += point_contact.kn_ball_ball(r, r2, modulus_pa) * (r + r2 - d) * d
         if d - (r + r2) <= bond_gap * 0.5 * (r + r2):
-            bonds += 1
+            census.bonds += 1
+
+
+def packing_measures(atoms, vessel, census):
+    """Porosities, coordination numbers, floaters, radii and the contact stress."""
+    n = len(atoms)
+    nbr, nwall = census.nbr, census.nwall
     nball = [len(b) for b in nbr]
-    v_solid = v_sph - v_lens - v_out
+    v_solid = census.v_sph - census.v_lens - census.v_out
     floater = [nball[k] + nwall[k] < 3 for k in range(n)]
     radii = [a[1] for a in atoms]
     nc = sum(nball) // 2
-    res = {
+    return {
         "n_particles": n,
         "porosity": 1.0 - v_solid / vessel.volume,
-        "porosity_no_overlap_correction": 1.0 - v_sph / vessel.volume,
+        "porosity_no_overlap_correction": 1.0 - census.v_sph / vessel.volume,
         # every sphere whose centre lies inside counts in full (parts beyond the
         # vessel surface included): for a carved specimen an unbiased estimate of
         # the porosity of the packing it was cut from
-        "porosity_centre_based": 1.0 - (v_sph - v_lens) / vessel.volume,
-        "overlap_volume_fraction": (v_lens + v_out) / vessel.volume,
+        "porosity_centre_based": 1.0 - (census.v_sph - census.v_lens) / vessel.volume,
+        "overlap_volume_fraction": (census.v_lens + census.v_out) / vessel.volume,
         "coordination": 2.0 * nc / float(n),
         "coordination_with_walls": (sum(nball) + sum(nwall)) / float(n),
         "coordination_no_floaters": coordination_without(nbr, [not f for f in floater]),
@@ -467,23 +480,41 @@ def measure(atoms, vessel, bond_gap, Ec, walls=True, interior_offset=None):
         "rattler_fraction": 1.0 - sum(non_rattlers(nbr, nwall)) / float(n),
         "floater_fraction": sum(floater) / float(n),
         "n_ball_contacts": nc,
-        "n_bond_candidates": bonds,
-        "contact_stress_pa": trace_fd / (3.0 * vessel.volume),
+        "n_bond_candidates": census.bonds,
+        "contact_stress_pa": census.trace_fd / (3.0 * vessel.volume),
         "radius_min_m": min(radii),
         "radius_max_m": max(radii),
         "radius_mean_m": sum(radii) / n,
     }
+
+
+def interior_measures(atoms, vessel, census, offset):
+    """Porosity and coordination of the particles more than offset [m] inside the vessel."""
+    region = vessel.shrunk_region(offset)
+    inner = [k for k, (_, r, x, y, z) in enumerate(atoms) if region.inside(x, y, z)]
+    return {
+        "porosity_interior": 1.0 - region_solid_volume(atoms, region) / region.volume,
+        "coordination_interior": sum(len(census.nbr[k]) for k in inner) / float(max(1, len(inner))),
+        "n_interior": len(inner),
+        "interior_offset_m": offset,
+    }
+
+
+def measure(atoms: List[Atom], vessel: "Vessel", bond_gap: float, modulus_pa: float,
+            walls: bool = True, interior_offset: Optional[float] = None) -> Dict[str, Any]:
+    """Porosity (overlaps subtracted), contact counts, Z variants, floaters, bond
+    candidates and the isotropic contact (Love) stress.  walls=False: the
+    specimen is free (after the relaxation), nothing touches a wall."""
+    census = ContactCensus(len(atoms))
+    add_wall_contacts(census, atoms, vessel, modulus_pa, walls)
+    add_ball_contacts(census, atoms, bond_gap, modulus_pa)
+    res = packing_measures(atoms, vessel, census)
     if interior_offset is not None:
-        region = vessel.shrunk_region(interior_offset)
-        inner = [k for k, (_, r, x, y, z) in enumerate(atoms) if region.inside(x, y, z)]
-        res["porosity_interior"] = 1.0 - region_solid_volume(atoms, region) / region.volume
-        res["coordination_interior"] = sum(nball[k] for k in inner) / float(max(1, len(inner)))
-        res["n_interior"] = len(inner)
-        res["interior_offset_m"] = interior_offset
+        res.update(interior_measures(atoms, vessel, census, interior_offset))
     return res
 
 
-def carve(atoms, vessel):
+def carve(atoms: List[Atom], vessel: "Vessel") -> List[Atom]:
     """Atoms whose centre lies inside vessel, renumbered 1.. in their order."""
     kept = [a for a in atoms if vessel.inside(a[2], a[3], a[4])]
     return [(i + 1,) + tuple(a[1:]) for i, a in enumerate(kept)]
@@ -598,9 +629,9 @@ def genesis_params(a, vessel, s0):
     """Variables for genesis.in (written to params.in)."""
     E = a.contact_modulus
     # Point-contact critical time step sqrt(m/kn) of the smallest sphere
-    # against the largest, kn = pi min(R)^2 E_c / (R1 + R2) (pfc/linear).
+    # against the largest (pfc/linear, point_contact.py).
     m = a.density * FOUR_THIRDS_PI * a.rmin ** 3
-    kn = math.pi * a.rmin ** 2 * E / (a.rmin + a.rmax)
+    kn = point_contact.kn_ball_ball(a.rmin, a.rmax, E)
     tcrit = math.sqrt(m / kn)
     # about 6 contacts per sphere lower the stable step to ~ tcrit/sqrt(6) = 0.41 tcrit;
     # 0.2 tcrit leaves a factor of 2 (and stays below the bonded critical step
@@ -690,27 +721,40 @@ def keyvals(line):
 
 
 # ----------------------------------------------------------------------------
+# The genesis, step by step
+# ----------------------------------------------------------------------------
 
-def main(argv):
-    a = parse_args(argv)
-    t_start = time.time()
-    out = os.path.abspath(a.out)
+class GenesisLog:
+    """Progress lines, `[elapsed s] message`, to the screen and DIR/genesis.log."""
+
+    def __init__(self, path: str, t_start: float):
+        self.file = open(path, "w")
+        self.t_start = t_start
+
+    def __call__(self, msg: str) -> None:
+        line = "[%7.1f s] %s" % (time.time() - self.t_start, msg)
+        self.file.write(line + "\n")
+        self.file.flush()
+        print(line, flush=True)
+
+    def close(self) -> None:
+        self.file.close()
+
+
+def fresh_work_dir(out):
+    """Creates DIR (kept if present) and an empty DIR/work; returns both, absolute."""
+    out = os.path.abspath(out)
     os.makedirs(out, exist_ok=True)
     work = os.path.join(out, "work")
     if os.path.isdir(work):
         shutil.rmtree(work)
     os.makedirs(work)
-    logf = open(os.path.join(out, "genesis.log"), "w")
+    return out, work
 
-    def log(msg):
-        line = "[%7.1f s] %s" % (time.time() - t_start, msg)
-        logf.write(line + "\n")
-        logf.flush()
-        print(line, flush=True)
 
-    log("make-sample " + " ".join(argv))
-    vessel = Vessel(a)               # the specimen
-    gvessel = Vessel(a, a.carve)     # the genesis vessel (wider with --carve)
+def initial_packing(a, gvessel, log):
+    """Steps 1-2: seeded radii, scaled to the target porosity, placed at reduced radii.
+    Returns (number of radii, s0, positions, reduced radii)."""
     rng = random.Random(a.seed)
     radii, vsph = draw_radii(rng, a, gvessel)
     n = len(radii)
@@ -727,7 +771,13 @@ def main(argv):
         if pos is None:
             s0 *= 0.95
             log("placement stalled; retrying with s0 = %.4f" % s0)
-    # LIGGGHTS scripts and inputs
+    return n, s0, pos, rad
+
+
+def run_genesis(a, work, gvessel, packing, log):
+    """Step 3: genesis.in on the initial packing.  Returns (its parameters, its log text,
+    the values of its 'GENESIS result:' line)."""
+    _, s0, pos, rad = packing
     for name in ("genesis.in", "walls_%s.in" % a.shape, "bond_count.in"):
         shutil.copy(os.path.join(HERE, name), work)
     write_init_data(os.path.join(work, "init.data"), pos, rad, a.density, gvessel, 2.0 * a.rmax)
@@ -735,13 +785,15 @@ def main(argv):
     write_params(os.path.join(work, "params.in"), params)
     log("time step %.4g s (0.2 x point-contact critical %.4g s); wave crossing %.0f steps"
         % (params["dt"], tcrit, crossing))
-
     text = run_liggghts(a, work, "genesis.in", "log.genesis", log, Progress(a, log))
     res = last_line(text, "GENESIS result:")
     if res is None:
         fail("genesis.in printed no 'GENESIS result:' line (see %s/log.genesis)" % work)
-    g = keyvals(res)
-    t_genesis = time.time() - t_start
+    return params, text, keyvals(res)
+
+
+def write_sample_data(a, work, out, vessel, log):
+    """Step 4: DIR/sample.data, the genesis packing or, with --carve, the carved specimen."""
     if a.carve > 0.0:
         whole = read_data(os.path.join(work, "sample.data"))
         atoms = carve(whole, vessel)
@@ -753,37 +805,39 @@ def main(argv):
     else:
         shutil.copy(os.path.join(work, "sample.data"), os.path.join(out, "sample.data"))
 
-    # bond-count dry run on the written sample, then the wall-free relaxation
-    shutil.copy(os.path.join(out, "sample.data"), os.path.join(work, "sample.data"))
-    with open(os.path.join(work, "bond_params.in"), "w") as f:
+
+def write_bond_params(path, a):
+    """Variables of bond_count.in: the bond gap, and the lab scenes' relaxation: local
+    damping alpha, a step of RELAX_DT_FRACTION of the bonded critical step the model
+    computes (examples/lab/presets.in, standard)."""
+    with open(path, "w") as f:
         f.write("variable gap equal %.17g\nvariable seed equal %d\nvariable skin equal %.17g\n"
                 % (a.bond_gap, a.seed, 0.2 * a.rmin))
-        # the lab scenes' relaxation: local damping alpha, a step of DT_FRACTION of the
-        # bonded critical step the model computes (examples/lab/presets.in, standard)
         f.write("variable Ec equal %.17g\nvariable kappa equal %.17g\nvariable alpha equal "
                 "%.17g\nvariable dtfrac equal %.17g\nvariable nrelax equal %d\n"
                 % (a.contact_modulus, a.stiffness_ratio, a.alpha, RELAX_DT_FRACTION,
                    a.relax_steps))
+
+
+def run_bond_count(a, work, out, log):
+    """Step 4: the bond-count dry run on the written sample, then the wall-free relaxation.
+    Returns (bonds installed, bonded critical time step [s] or None, bonds broken)."""
+    shutil.copy(os.path.join(out, "sample.data"), os.path.join(work, "sample.data"))
+    write_bond_params(os.path.join(work, "bond_params.in"), a)
     btext = run_liggghts(a, work, "bond_count.in", "log.bonds", log)
     m = re.findall(r"fix softbond/install: installed (\d+) bonds", btext)
     if not m:
         fail("bond_count.in printed no 'installed N bonds' line (see %s/log.bonds)" % work)
-    n_bonds = int(m[-1])
     crit = re.findall(r"cohesion softbond: critical time step (\S+) s", btext)
     relax = last_line(btext, "BONDS relaxed:")
     if relax is None:
         fail("bond_count.in printed no 'BONDS relaxed:' line (see %s/log.bonds)" % work)
-    broken = int(keyvals(relax)["cracks"])
+    return int(m[-1]), float(crit[-1]) if crit else None, int(keyvals(relax)["cracks"])
 
-    interior = 3.0 * a.rmax   # beyond the wall layer (about 2 mean diameters)
-    meas = measure(read_data(os.path.join(out, "sample.data")), vessel, a.bond_gap,
-                   a.contact_modulus, interior_offset=interior)
-    relaxed = measure(read_data(os.path.join(work, "relaxed.data")), vessel, a.bond_gap,
-                      a.contact_modulus, walls=False)
-    residual = relaxed["contact_stress_pa"]
-    runtime = time.time() - t_start
-    converged = bool(g["converged"])
-    doc = {
+
+def vessel_keys(a, vessel):
+    """sample.json: the specimen's geometry and the genesis inputs."""
+    return {
         "shape": a.shape,
         "axis": vessel.axis,
         "center_m": [0.0, 0.0, 0.0],
@@ -799,6 +853,13 @@ def main(argv):
         "seed": a.seed,
         "np": a.np,
         "density_kg_m3": a.density,
+    }
+
+
+def packing_keys(a, meas, g, text, bonds, params):
+    """sample.json: porosity, contacts, bonds, stresses and the servo's outcome."""
+    n_bonds, critical_step_s, _ = bonds
+    return {
         "porosity_target": a.porosity,
         "porosity": meas["porosity"],
         "porosity_no_overlap_correction": meas["porosity_no_overlap_correction"],
@@ -815,21 +876,27 @@ def main(argv):
         "wall_stress_pa": wall_stresses(text, a.shape),
         "floater_fraction": meas["floater_fraction"],
         "floater_fraction_liggghts": g["floater_fraction"],
-        "converged": converged,
+        "converged": bool(g["converged"]),
         "iterations": int(g["iterations"]),
         "radius_min_m": meas["radius_min_m"],
         "radius_max_m": meas["radius_max_m"],
         "radius_mean_m": meas["radius_mean_m"],
         "radius_scale_final": g["radius_scale"],
         "timestep_s": params["dt"],
-        "critical_timestep_bonded_s": float(crit[-1]) if crit else None,
+        "critical_timestep_bonded_s": critical_step_s,
         "steps": int(g["steps"]),
-        "runtime_s": runtime,
-        # network and porosity-control keys
+    }
+
+
+def network_keys(a, meas, relaxed, n_genesis, bonds, interior):
+    """sample.json: porosity control, network variants and the released specimen."""
+    n_bonds, _, broken = bonds
+    residual = relaxed["contact_stress_pa"]
+    return {
         "servo": a.servo,
         "expand_friction": a.expand_friction,
         "carve_margin_m": a.carve,
-        "n_particles_genesis": n,
+        "n_particles_genesis": n_genesis,
         "coordination_ball_ball": meas["coordination"],
         "coordination_bonded": 2.0 * n_bonds / meas["n_particles"],
         "coordination_no_floaters": meas["coordination_no_floaters"],
@@ -847,16 +914,24 @@ def main(argv):
         "relax_steps": a.relax_steps,
         "coordination_ball_ball_relaxed": relaxed["coordination"],
         "n_bonds_broken_in_relaxation": broken,
-        "genesis_runtime_s": t_genesis,
     }
-    with open(os.path.join(out, "sample.json"), "w") as f:
+
+
+def write_json(path, doc):
+    with open(path, "w") as f:
         json.dump(doc, f, indent=2)
         f.write("\n")
+
+
+def log_result(a, doc, log):
+    """The three closing lines of the log: result, network, stress."""
+    interior = doc["interior_offset_m"]
     log("result: %d particles, porosity %.4f (target %.4f, interior %.4f), coordination %.3f, "
         "%d bonds, locked-in stress %.4g Pa (sigma0 %.4g), floaters %.4f, runtime %.1f s%s"
         % (doc["n_particles"], doc["porosity"], a.porosity, doc["porosity_interior"],
-           doc["coordination"], n_bonds, doc["locked_in_stress_pa"], a.sigma0,
-           doc["floater_fraction"], runtime, "" if converged else "  NOT CONVERGED"))
+           doc["coordination"], doc["n_bonds"], doc["locked_in_stress_pa"], a.sigma0,
+           doc["floater_fraction"], doc["runtime_s"],
+           "" if doc["converged"] else "  NOT CONVERGED"))
     log("network: Z ball-ball %.3f, Z bonded %.3f (gap %g), Z without floaters %.3f, Z without "
         "rattlers %.3f (rattlers %.1f %%), Z interior %.3f (%d particles more than %g m from "
         "the vessel)" % (doc["coordination"], doc["coordination_bonded"], a.bond_gap,
@@ -866,11 +941,17 @@ def main(argv):
     log("stress: contact stress before bonding %.4g Pa (walls %.4g Pa); residual contact stress "
         "after bonding and %d relaxation steps without walls %.4g Pa (%.1f %% of it; limit %.4g "
         "Pa), %d bonds broke in the relaxation"
-        % (doc["contact_stress_pa"], doc["locked_in_stress_pa"], a.relax_steps, residual,
-           100.0 * (doc["residual_fraction"] or 0.0), a.residual_limit, broken))
-    logf.close()
-    shutil.copy(os.path.join(work, "log.genesis"), os.path.join(out, "liggghts_genesis.log"))
-    if not converged:
+        % (doc["contact_stress_pa"], doc["locked_in_stress_pa"], a.relax_steps,
+           doc["residual_stress_pa"], 100.0 * (doc["residual_fraction"] or 0.0),
+           a.residual_limit, doc["n_bonds_broken_in_relaxation"]))
+
+
+def exit_code(a, doc, out):
+    """0; 3 (with a warning) if the servo did not converge; 4 if the residual stress after
+    bonding exceeds --residual-limit or more than 1 % of the bonds broke on release."""
+    residual, broken, n_bonds = (doc["residual_stress_pa"], doc["n_bonds_broken_in_relaxation"],
+                                 doc["n_bonds"])
+    if not doc["converged"]:
         sys.stderr.write("make-sample: warning: the servo/floater loop stopped after --max-iter "
                          "%d iterations without meeting the %s tolerance and --floater-limit %g; "
                          "see %s/genesis.log\n" % (a.max_iter, a.servo, a.floater_limit, out))
@@ -888,3 +969,33 @@ def main(argv):
         return 4
     return 0
 
+
+def main(argv: List[str]) -> int:
+    """`softbond sample`: the genesis of one specimen; returns the exit code (0, 3 or 4)."""
+    a = parse_args(argv)
+    t_start = time.time()
+    out, work = fresh_work_dir(a.out)
+    log = GenesisLog(os.path.join(out, "genesis.log"), t_start)
+    log("make-sample " + " ".join(argv))
+    vessel = Vessel(a)               # the specimen
+    gvessel = Vessel(a, a.carve)     # the genesis vessel (wider with --carve)
+    packing = initial_packing(a, gvessel, log)
+    params, text, g = run_genesis(a, work, gvessel, packing, log)
+    t_genesis = time.time() - t_start
+    write_sample_data(a, work, out, vessel, log)
+    bonds = run_bond_count(a, work, out, log)
+    interior = 3.0 * a.rmax   # beyond the wall layer (about 2 mean diameters)
+    meas = measure(read_data(os.path.join(out, "sample.data")), vessel, a.bond_gap,
+                   a.contact_modulus, interior_offset=interior)
+    relaxed = measure(read_data(os.path.join(work, "relaxed.data")), vessel, a.bond_gap,
+                      a.contact_modulus, walls=False)
+    doc = vessel_keys(a, vessel)
+    doc.update(packing_keys(a, meas, g, text, bonds, params))
+    doc["runtime_s"] = time.time() - t_start
+    doc.update(network_keys(a, meas, relaxed, packing[0], bonds, interior))
+    doc["genesis_runtime_s"] = t_genesis
+    write_json(os.path.join(out, "sample.json"), doc)
+    log_result(a, doc, log)
+    log.close()
+    shutil.copy(os.path.join(work, "log.genesis"), os.path.join(out, "liggghts_genesis.log"))
+    return exit_code(a, doc, out)

@@ -377,7 +377,7 @@ def main(argv):
     os.makedirs(a.out, exist_ok=True)
     try:
         study = sb.Study("calibrate", a.out, jobs=a.jobs, stream=open(os.devnull, "w"),
-                         cache_dir=os.path.join(sb.REPO, "out", "samples"))
+                         cache_dir=sb.SAMPLES_DIR)
     except sb.StudyError as e:
         sb.fail(PROG, str(e))
     t0, history, params, status = time.time(), [], start_params(a), "budget exhausted"

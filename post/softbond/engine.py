@@ -35,6 +35,9 @@ from softbond import interrupts
 
 REPO, LAB, DEFAULT_EXE = repo.REPO, repo.LAB, repo.DEFAULT_EXE
 MAKE_SAMPLE = repo.toolkit("sample")
+# The sample cache of the studies' default outputs (out/<study>/ -> out/samples/); a driver
+# whose study directory is deeper (out/calibrate/NAME) names it so as to share it.
+SAMPLES_DIR = os.path.join(REPO, "out", "samples")
 ANALYZE = repo.toolkit("analyze")
 TESTS = ("ucs", "uts", "triaxial", "extension", "brazilian", "scb", "beam")
 
@@ -187,6 +190,8 @@ class Sample:
 
 
 class SampleCache:
+    """Samples made once, in <root>/<Sample.name()>/, by `softbond sample` with exe."""
+
     def __init__(self, root, exe):
         self.root, self.exe = root, exe
         os.makedirs(root, exist_ok=True)

@@ -1,10 +1,11 @@
-"""make-sample: seeded, reproducible bonded-particle sample genesis (README.md in this directory).
+"""softbond sample (formerly examples/genesis/make-sample): seeded, reproducible
+bonded-particle sample genesis (examples/genesis/README.md).
 
 Usage (see examples/genesis/README.md for every option, units and outputs):
 
-  make-sample --shape cylinder --diameter 0.04 --height 0.08 --seed 1 --out DIR
-  make-sample --shape disc     --diameter 0.04 --thickness 0.02 --seed 1 --out DIR
-  make-sample --shape prism    --width 0.02 --depth 0.02 --height 0.04 --seed 1 --out DIR
+  bin/softbond sample --shape cylinder --diameter 0.04 --height 0.08 --seed 1 --out DIR
+  bin/softbond sample --shape disc     --diameter 0.04 --thickness 0.02 --seed 1 --out DIR
+  bin/softbond sample --shape prism    --width 0.02 --depth 0.02 --height 0.04 --seed 1 --out DIR
 
 Procedure
   1. Vessel: rigid frictionless walls (primitive LIGGGHTS walls, pfc/linear contacts),
@@ -13,7 +14,7 @@ Procedure
   2. Radii R ~ U[rmin, rmax] are drawn (seeded) until the sphere volume reaches
      (1 - porosity) * vessel volume.  The spheres are placed at random, without
      overlap, at reduced radii s0 R (random sequential addition, largest first;
-     this script, seeded), so the atom IDs do not depend on the MPI layout.
+     this module, seeded), so the atom IDs do not depend on the MPI layout.
   3. LIGGGHTS (genesis.in, mu = 0, local damping alpha): all radii are expanded
      by a common factor to exactly the target porosity; then the mean wall stress
      is servoed to sigma0 by further uniform radius scaling, and floaters (fewer
@@ -22,10 +23,11 @@ Procedure
      the tolerance of sigma0.
   4. The sample (unbonded, at rest) is written to DIR/sample.data; a dry run
      (bond_count.in) installs bonds with fix softbond/install to count them.
-  5. This script measures porosity (with overlap volumes subtracted) and the
+  5. This module measures porosity (with overlap volumes subtracted) and the
      coordination number from sample.data and writes DIR/sample.json.
 
-Only the Python standard library is used.
+Only the Python standard library is used.  The point-contact stiffness (time step, contact
+stress) comes from point_contact.py, the statement of physics/point_contact.h.
 """
 
 import argparse
@@ -75,7 +77,8 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
     p.add_argument("--rmin", type=float, default=0.8e-3, help="minimum radius [m] (0.8e-3)")
     p.add_argument("--rmax", type=float, default=1.328e-3, help="maximum radius [m] (1.328e-3)")
     p.add_argument("--porosity", type=float, default=0.36, help="target porosity [-] (0.36)")
-    p.add_argument("--sigma0", type=float, default=1e6, help="locked-in isotropic stress [Pa] (1e6)")
+    p.add_argument("--sigma0", type=float, default=1e6,
+                   help="locked-in isotropic stress [Pa] (1e6)")
     p.add_argument("--seed", type=int, required=True, help="random seed (integer >= 1)")
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--np", type=int, default=1, help="MPI ranks (1)")

@@ -42,7 +42,7 @@ import shutil
 import subprocess
 import sys
 import time
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from softbond import interrupts, point_contact, repo
 
@@ -50,6 +50,11 @@ HERE = repo.GENESIS
 REPO = repo.REPO
 DEFAULT_EXE = os.path.join(REPO, "build", "liggghts-softbond")
 Atom = Tuple[int, float, float, float, float]   # id, radius [m], x, y, z [m]
+Args = argparse.Namespace                       # the parsed, validated options
+Log = Callable[[str], None]                      # a progress-line writer (GenesisLog)
+# radii drawn, radius factor s0 of the placement, positions [m], placed radii [m]
+Packing = Tuple[int, float, List[Tuple[float, float, float]], List[float]]
+BondCount = Tuple[int, Optional[float], int]    # bonds, bonded critical step [s], broken
 FOUR_THIRDS_PI = 4.0 * math.pi / 3.0
 RELAX_DT_FRACTION = 0.46  # time step of the bonded relaxation: fraction of the critical step [-]
 
@@ -744,7 +749,7 @@ class GenesisLog:
         self.file.close()
 
 
-def fresh_work_dir(out):
+def fresh_work_dir(out: str) -> Tuple[str, str]:
     """Creates DIR (kept if present) and an empty DIR/work; returns both, absolute."""
     out = os.path.abspath(out)
     os.makedirs(out, exist_ok=True)
@@ -755,7 +760,7 @@ def fresh_work_dir(out):
     return out, work
 
 
-def initial_packing(a, gvessel, log):
+def initial_packing(a: Args, gvessel: "Vessel", log: Log) -> Packing:
     """Steps 1-2: seeded radii, scaled to the target porosity, placed at reduced radii.
     Returns (number of radii, s0, positions, reduced radii)."""
     rng = random.Random(a.seed)
@@ -777,7 +782,8 @@ def initial_packing(a, gvessel, log):
     return n, s0, pos, rad
 
 
-def run_genesis(a, work, gvessel, packing, log):
+def run_genesis(a: Args, work: str, gvessel: "Vessel", packing: Packing,
+                log: Log) -> Tuple[Dict[str, Any], str, Dict[str, float]]:
     """Step 3: genesis.in on the initial packing.  Returns (its parameters, its log text,
     the values of its 'GENESIS result:' line)."""
     _, s0, pos, rad = packing
@@ -795,7 +801,7 @@ def run_genesis(a, work, gvessel, packing, log):
     return params, text, keyvals(res)
 
 
-def write_sample_data(a, work, out, vessel, log):
+def write_sample_data(a: Args, work: str, out: str, vessel: "Vessel", log: Log) -> None:
     """Step 4: DIR/sample.data, the genesis packing or, with --carve, the carved specimen."""
     if a.carve > 0.0:
         whole = read_data(os.path.join(work, "sample.data"))
@@ -809,7 +815,7 @@ def write_sample_data(a, work, out, vessel, log):
         shutil.copy(os.path.join(work, "sample.data"), os.path.join(out, "sample.data"))
 
 
-def write_bond_params(path, a):
+def write_bond_params(path: str, a: Args) -> None:
     """Variables of bond_count.in: the bond gap, and the lab scenes' relaxation: local
     damping alpha, a step of RELAX_DT_FRACTION of the bonded critical step the model
     computes (examples/lab/presets.in, standard)."""
@@ -822,7 +828,7 @@ def write_bond_params(path, a):
                    a.relax_steps))
 
 
-def run_bond_count(a, work, out, log):
+def run_bond_count(a: Args, work: str, out: str, log: Log) -> BondCount:
     """Step 4: the bond-count dry run on the written sample, then the wall-free relaxation.
     Returns (bonds installed, bonded critical time step [s] or None, bonds broken)."""
     shutil.copy(os.path.join(out, "sample.data"), os.path.join(work, "sample.data"))
@@ -838,7 +844,7 @@ def run_bond_count(a, work, out, log):
     return int(m[-1]), float(crit[-1]) if crit else None, int(keyvals(relax)["cracks"])
 
 
-def vessel_keys(a, vessel):
+def vessel_keys(a: Args, vessel: "Vessel") -> Dict[str, Any]:
     """sample.json: the specimen's geometry and the genesis inputs."""
     return {
         "shape": a.shape,
@@ -859,7 +865,8 @@ def vessel_keys(a, vessel):
     }
 
 
-def packing_keys(a, meas, g, text, bonds, params):
+def packing_keys(a: Args, meas: Dict[str, Any], g: Dict[str, float], text: str,
+                 bonds: BondCount, params: Dict[str, Any]) -> Dict[str, Any]:
     """sample.json: porosity, contacts, bonds, stresses and the servo's outcome."""
     n_bonds, critical_step_s, _ = bonds
     return {
@@ -891,7 +898,8 @@ def packing_keys(a, meas, g, text, bonds, params):
     }
 
 
-def network_keys(a, meas, relaxed, n_genesis, bonds, interior):
+def network_keys(a: Args, meas: Dict[str, Any], relaxed: Dict[str, Any], n_genesis: int,
+                 bonds: BondCount, interior: float) -> Dict[str, Any]:
     """sample.json: porosity control, network variants and the released specimen."""
     n_bonds, _, broken = bonds
     residual = relaxed["contact_stress_pa"]
@@ -920,13 +928,13 @@ def network_keys(a, meas, relaxed, n_genesis, bonds, interior):
     }
 
 
-def write_json(path, doc):
+def write_json(path: str, doc: Dict[str, Any]) -> None:
     with open(path, "w") as f:
         json.dump(doc, f, indent=2)
         f.write("\n")
 
 
-def log_result(a, doc, log):
+def log_result(a: Args, doc: Dict[str, Any], log: Log) -> None:
     """The three closing lines of the log: result, network, stress."""
     interior = doc["interior_offset_m"]
     log("result: %d particles, porosity %.4f (target %.4f, interior %.4f), coordination %.3f, "
@@ -949,7 +957,7 @@ def log_result(a, doc, log):
            a.residual_limit, doc["n_bonds_broken_in_relaxation"]))
 
 
-def exit_code(a, doc, out):
+def exit_code(a: Args, doc: Dict[str, Any], out: str) -> int:
     """0; 3 (with a warning) if the servo did not converge; 4 if the residual stress after
     bonding exceeds --residual-limit or more than 1 % of the bonds broke on release."""
     residual, broken, n_bonds = (doc["residual_stress_pa"], doc["n_bonds_broken_in_relaxation"],

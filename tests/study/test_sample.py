@@ -14,7 +14,7 @@ import unittest
 
 from study_helpers import run_driver, temp_dir
 
-TOOLKIT = "bin/softbond"
+SAMPLE = "bin/softbond sample"
 TINY = ["--shape", "cylinder", "--diameter", "0.012", "--height", "0.024", "--seed", "1"]
 RMIN_M, RMAX_M, POROSITY = 0.8e-3, 1.328e-3, 0.36   # the genesis defaults
 TIME_KEYS = ("runtime_s", "genesis_runtime_s")        # wall times: the only keys that vary
@@ -22,7 +22,7 @@ TIME_KEYS = ("runtime_s", "genesis_runtime_s")        # wall times: the only key
 
 def make_sample(args, out):
     """Runs `softbond sample ARGS --out OUT`; returns (exit code, screen)."""
-    return run_driver(TOOLKIT, ["sample"] + args + ["--out", out], timeout=600)
+    return run_driver(SAMPLE, args + ["--out", out], timeout=600)
 
 
 def read_json(path):
@@ -73,7 +73,7 @@ class SampleRejectsBadArguments(unittest.TestCase):
                                      % porosity)
 
     def test_missing_out_is_rejected_naming_the_option(self):
-        rc, text = run_driver(TOOLKIT, ["sample"] + TINY, timeout=60)
+        rc, text = run_driver(SAMPLE, TINY, timeout=60)
         self.assertEqual(rc, 2, text)
         self.assertIn("softbond sample: error: the following arguments are required: --out", text)
 

@@ -60,7 +60,7 @@ RELAX_DT_FRACTION = 0.46  # time step of the bonded relaxation: fraction of the 
 
 
 def fail(msg):
-    sys.stderr.write("make-sample: error: " + msg + "\n")
+    sys.stderr.write("softbond sample: error: " + msg + "\n")
     sys.exit(2)
 
 
@@ -689,7 +689,7 @@ def genesis_params(a, vessel, s0):
 
 def write_params(path, p):
     with open(path, "w") as f:
-        f.write("# written by make-sample: parameters of genesis.in (SI units)\n")
+        f.write("# written by softbond sample: parameters of genesis.in (SI units)\n")
         for k, v in p.items():
             if isinstance(v, float):
                 f.write("variable %-14s equal %.17g\n" % (k, v))
@@ -963,17 +963,17 @@ def exit_code(a: Args, doc: Dict[str, Any], out: str) -> int:
     residual, broken, n_bonds = (doc["residual_stress_pa"], doc["n_bonds_broken_in_relaxation"],
                                  doc["n_bonds"])
     if not doc["converged"]:
-        sys.stderr.write("make-sample: warning: the servo/floater loop stopped after --max-iter "
+        sys.stderr.write("softbond sample: warning: the servo/floater loop stopped after --max-iter "
                          "%d iterations without meeting the %s tolerance and --floater-limit %g; "
                          "see %s/genesis.log\n" % (a.max_iter, a.servo, a.floater_limit, out))
         return 3
     if residual > a.residual_limit:
-        sys.stderr.write("make-sample: warning: the residual contact stress after bonding, "
+        sys.stderr.write("softbond sample: warning: the residual contact stress after bonding, "
                          "%.4g Pa, exceeds --residual-limit %.4g Pa; see %s/sample.json\n"
                          % (residual, a.residual_limit, out))
         return 4
     if broken > 0.01 * n_bonds:
-        sys.stderr.write("make-sample: warning: %d of %d bonds (more than 1 %%) broke while the "
+        sys.stderr.write("softbond sample: warning: %d of %d bonds (more than 1 %%) broke while the "
                          "bonded specimen relaxed without walls: the locked-in stress (%.4g Pa) "
                          "pre-damages it; see %s/sample.json\n"
                          % (broken, n_bonds, doc["locked_in_stress_pa"], out))

@@ -21,7 +21,7 @@ the range measured so far (a ratio below the chi -> 0 floor or beyond the peak o
 the ratio in chi, a nu beyond what kappa in [1, 10] gives).
 
 Outputs in DIR (default out/calibrate/NAME): material.in (a snippet of `variable
-NAME index VALUE` lines for every lab scene, run-quick/run-paper MATERIAL=, and
+NAME index VALUE` lines for every lab scene, `softbond run --material` (run-quick's MATERIAL=), and
 examples/reproduce/run --material), calibration.json (every run), REPORT.md.
 Resumable: re-running the same command reuses every finished test.
 """

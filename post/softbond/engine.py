@@ -53,7 +53,7 @@ TABLE1 = {"Ec": 20e9, "kappa": 4.0, "mu": 0.5, "Eb": 20e9, "kappab": 4.0,
           "sigma": 15e6, "sigsd": 1.5e6, "tau": 320e6, "tausd": 32e6, "chi": 6.67,
           "rho": 2630}
 
-# Scene settings of the README's baseline (examples/berea/run-quick).
+# Scene settings of the README's baseline (softbond run, post/softbond/labrun.py).
 BASELINE_VARS = {"rate": 2, "alpha": 0.7, "seed": 4711, "vtkevery": 1000000000}
 # Passed to every test but not part of its identity: the engine re-runs a killed
 # test from its start, so the scenes' own checkpoints (which re-run LIGGGHTS's

@@ -99,13 +99,15 @@ def build_parser(prog: str) -> argparse.ArgumentParser:
 
 
 def program_name(argv: List[str]) -> str:
-    """The name messages carry: --prog NAME (the wrapper scripts pass theirs), else PROG."""
+    """The name messages carry: the last --prog NAME (the wrapper scripts pass theirs), else
+    PROG."""
+    name = PROG
     for i, arg in enumerate(argv):
         if arg == "--prog" and i + 1 < len(argv):
-            return argv[i + 1]
-        if arg.startswith("--prog="):
-            return arg.split("=", 1)[1]
-    return PROG
+            name = argv[i + 1]
+        elif arg.startswith("--prog="):
+            name = arg.split("=", 1)[1]
+    return name
 
 
 def parse_args(argv: List[str]) -> argparse.Namespace:

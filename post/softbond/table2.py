@@ -1,8 +1,8 @@
 """softbond table2 RUN_DIR [RUN_DIR ...]: Ma & Huang's Table 2 beside our runs.
 
-Each RUN_DIR is an output directory of `softbond run` (examples/berea/run-quick, run-paper; its
-summary.json); the column title is the directory's name.  A run whose test did not
-reach its peak shows '-' for that strength.
+Each RUN_DIR is an output directory of `softbond run` (or of its wrappers
+examples/berea/run-quick and run-paper): its summary.json; the column title is the
+directory's name.  A run whose test did not reach its peak shows '-' for that strength.
 """
 
 import json

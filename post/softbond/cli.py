@@ -20,7 +20,8 @@ class Subcommand(NamedTuple):
 
 SUBCOMMANDS = {
     "sample": Subcommand("sample", "make a bonded-particle specimen (seeded genesis)", False),
-    "run": Subcommand("labrun", "run lab tests on a cached specimen, analyse and render them"),
+    "run": Subcommand("labrun", "run lab tests on a cached specimen, analyse and render them",
+                      False),   # resumes with --resume only
     "analyze": Subcommand("analyze", "plots, crack statistics and summary.json of a run", False),
     "render": Subcommand("render", "ParaView picture of a run's cracks (headless)", False),
     "table2": Subcommand("table2", "Ma & Huang Table 2 beside runs' summaries", False),

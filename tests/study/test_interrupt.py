@@ -100,6 +100,15 @@ class InterruptedDriversStopCleanly(unittest.TestCase):
         rc, out, seen = interrupt_when(cmd, "bench.in")
         self.assert_clean_stop(rc, out, seen, "interrupted")
 
+    def test_lab_run_stops_both_scenes_and_writes_no_summary(self):
+        out = os.path.join(temp_dir("interrupt-run-"), "out")
+        cmd = [os.path.join(REPO, "bin", "softbond"), "run", "--diameter", "0.012",
+               "--height", "0.024", "--no-render", "--out", out, "--exe", EXE]
+        rc, text, seen = interrupt_when(cmd, "in.uts")
+        self.assert_clean_stop(rc, text, seen, "interrupted")
+        self.assertNotIn("run failed", text)
+        self.assertFalse(os.path.exists(os.path.join(out, "summary.json")), text)
+
     def test_study_driver_stops_its_runs_records_nothing_and_resumes(self):
         out = os.path.join(temp_dir("interrupt-reproduce-"), "study")  # samples: next to it
         cmd = [os.path.join(REPO, "bin", "softbond"), "reproduce", "--study", "table3",

@@ -20,7 +20,14 @@ particles/, summary.json, plots, cracks.png), OUT/<test>.stderr (the scene's std
 shown on the terminal: its progress line of strain, stress, cracks, steps/s and ETA), and
 OUT/summary.json.  With --np 1 the tests run side by side, with --np N > 1 one after the
 other on N MPI ranks each.  --resume keeps finished tests (stop.json present) and continues
-killed ones from their last checkpoint (ucs and uts write one every 20,000 steps).
+killed ones from their last checkpoint (ucs and uts write one every 20,000 steps); give it
+the options of the interrupted run.  A specimen made anew runs every test again.
+
+OUT/summary.json: for ucs and uts the keys examples/berea/EXPECTED.md lists (ucs_mpa, uts_mpa,
+ratio, young_gpa, poisson, eta_sc_pct, eta_st_pct, ...); for every other test an entry named
+after it (strength_mpa and the test's own values: sigma3_mpa, kic_mpa_sqrt_m, ...); the
+reached_peak and stop_reason of every test; the specimen, time step and bond count of the
+first test; the run times.
 
 Exit codes: 0; 1 a scene, the genesis or the analysis failed (the scene's ERROR line is
 printed); 2 a bad argument; 3 a test stopped before its peak and 80 % post-peak (stop.json
@@ -66,34 +73,45 @@ def build_parser(prog: str) -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog="\n\n".join(__doc__.split("\n\n")[2:]))
-    p.add_argument("--tests", metavar="LIST", default="ucs,uts", help="comma-separated, of: %s (ucs,uts)"
-                   % ",".join(TESTS))
-    p.add_argument("--diameter", metavar="D", type=float, default=0.024, help="specimen diameter D [m] (0.024)")
-    p.add_argument("--height", metavar="H", type=float, default=0.048, help="cylinder height H [m] (0.048)")
-    p.add_argument("--seed", metavar="N", type=int, default=1, help="genesis seed, integer >= 1 (1)")
+    p.add_argument("--tests", metavar="LIST", default="ucs,uts",
+                   help="comma-separated, of: %s (ucs,uts)" % ",".join(TESTS))
+    p.add_argument("--diameter", metavar="D", type=float, default=0.024,
+                   help="specimen diameter D [m] (0.024)")
+    p.add_argument("--height", metavar="H", type=float, default=0.048,
+                   help="cylinder height H [m] (0.048)")
+    p.add_argument("--seed", metavar="N", type=int, default=1,
+                   help="genesis seed, integer >= 1 (1)")
     p.add_argument("--bond-seed", metavar="N", type=int, default=4711,
                    help="bond-strength seed of the scenes, integer >= 1 (4711)")
-    p.add_argument("--material", metavar="FILE", help="material snippet (`variable NAME index VALUE` lines, "
-                   "e.g. sigma, chi, tau) read by every scene before its defaults")
-    p.add_argument("--preset", metavar="NAME", default="standard", help="fast | standard | publication "
-                   "(standard: rate 2 /s, dtfac 0.46, alpha 0.7; examples/lab/presets.in)")
-    p.add_argument("--rate-ucs", metavar="R", type=float, help="axial strain rate of ucs [1/s] (preset's)")
-    p.add_argument("--rate-uts", metavar="R", type=float, help="axial strain rate of uts [1/s] (preset's)")
-    p.add_argument("--alpha", metavar="A", type=float, help="local damping, in [0, 1) (preset's)")
-    p.add_argument("--confining", metavar="S", type=float, help="confining stress of triaxial (sigma3) and "
-                   "extension (sigma1) [MPa]; required by those two tests")
-    p.add_argument("--np", metavar="N", type=int, default=1, help="MPI ranks per test (1: side by side)")
-    p.add_argument("--genesis-np", metavar="N", type=int, default=1, help="MPI ranks of the genesis (1)")
+    p.add_argument("--material", metavar="FILE", help="material snippet (`variable NAME index "
+                   "VALUE` lines, e.g. sigma, chi, tau) read by every scene before its defaults")
+    p.add_argument("--preset", metavar="NAME", default="standard",
+                   help="fast | standard | publication (standard: rate 2 /s, dtfac 0.46, "
+                   "alpha 0.7; examples/lab/presets.in)")
+    p.add_argument("--rate-ucs", metavar="R", type=float,
+                   help="axial strain rate of ucs [1/s] (preset's)")
+    p.add_argument("--rate-uts", metavar="R", type=float,
+                   help="axial strain rate of uts [1/s] (preset's)")
+    p.add_argument("--alpha", metavar="A", type=float,
+                   help="local damping, in [0, 1) (preset's)")
+    p.add_argument("--confining", metavar="S", type=float, help="confining stress of triaxial "
+                   "(sigma3) and extension (sigma1) [MPa]; required by those two tests")
+    p.add_argument("--np", metavar="N", type=int, default=1,
+                   help="MPI ranks per test (1: side by side)")
+    p.add_argument("--genesis-np", metavar="N", type=int, default=1,
+                   help="MPI ranks of the genesis (1)")
     p.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
-                   help="one more scene variable for every test (repeatable)")
+                   help="one more scene variable for every test (repeatable); the options "
+                   "above win over a --var of the same name")
     p.add_argument("--no-render", action="store_true", help="no ParaView pictures")
     p.add_argument("--resume", action="store_true", help="keep finished tests, continue "
                    "killed ones from their checkpoint")
-    p.add_argument("--out", metavar="DIR", default=os.path.join(repo.REPO, "out", "berea-quick"),
-                   help="output directory (out/berea-quick)")
-    p.add_argument("--exe", metavar="PATH", default=repo.DEFAULT_EXE, help="liggghts-softbond executable "
-                   "(build/liggghts-softbond, or $SOFTBOND_EXECUTABLE)")
-    p.add_argument("--label", metavar="TEXT", default="Berea quick", help="title of the pictures ('Berea quick')")
+    p.add_argument("--out", metavar="DIR", help="output directory (out/berea-quick)",
+                   default=os.path.join(repo.REPO, "out", "berea-quick"))
+    p.add_argument("--exe", metavar="PATH", default=repo.DEFAULT_EXE, help="liggghts-softbond "
+                   "executable (build/liggghts-softbond, or $SOFTBOND_EXECUTABLE)")
+    p.add_argument("--label", metavar="TEXT", default="Berea quick",
+                   help="title of the pictures ('Berea quick')")
     p.add_argument("--prog", default=prog, help=argparse.SUPPRESS)  # the name in messages
     return p
 
@@ -140,7 +158,8 @@ def check_numbers(a):
                           ("--genesis-np", a.genesis_np)):
         if value < 1:
             bad(a, "%s %d is not accepted; accepted: an integer >= 1" % (option, value))
-    for option, value, test in (("--rate-ucs", a.rate_ucs, "ucs"), ("--rate-uts", a.rate_uts, "uts")):
+    for option, value, test in (("--rate-ucs", a.rate_ucs, "ucs"),
+                                ("--rate-uts", a.rate_uts, "uts")):
         if value is not None and not (math.isfinite(value) and value > 0):
             bad(a, "%s %g is not accepted; accepted: a strain rate > 0 /s" % (option, value))
         if value is not None and test not in a.test_list:
@@ -575,9 +594,10 @@ def cracks_and_rates(runs: Dict[str, dict]) -> dict:
 
 
 def build_summary(a, runs: Dict[str, dict], samples: Dict[str, dict], times: List[int]) -> dict:
-    """OUT/summary.json: run-quick's keys for ucs and uts, one entry per other test."""
-    first = runs[a.test_list[0]]["test"]
-    specimen = engine.sample_info(samples.get("cylinder", next(iter(samples.values())))["path"])
+    """OUT/summary.json: run-quick's keys for ucs and uts, one entry per other test; the
+    specimen, time step and bond count are those of the first test."""
+    first = runs[a.test_list[0]]["test"]   # the specimen and set-up of the first test
+    specimen = engine.sample_info(samples[SHAPE_OF_TEST[a.test_list[0]]]["path"])
     s = ucs_uts_keys(runs)
     s["reached_peak"] = {t: d["reached"] for t, d in runs.items()}
     s["stop_reason"] = {t: d["stop"]["reason"] for t, d in runs.items()}

@@ -44,9 +44,11 @@ import subprocess
 import sys
 import threading
 import time
-from typing import Dict, List, Optional
+from typing import BinaryIO, Dict, List, Optional
 
 from softbond import engine, interrupts, repo
+
+Args = argparse.Namespace
 
 PROG = "softbond run"
 TESTS = engine.TESTS
@@ -70,6 +72,7 @@ class RunFailed(Exception):
 # ----------------------------------------------------------------------------
 
 def build_parser(prog: str) -> argparse.ArgumentParser:
+    """The options; the help's epilog is this module's docstring."""
     p = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog="\n\n".join(__doc__.split("\n\n")[2:]))
@@ -128,17 +131,20 @@ def program_name(argv: List[str]) -> str:
     return name
 
 
-def parse_args(argv: List[str]) -> argparse.Namespace:
+def parse_args(argv: List[str]) -> Args:
+    """The checked options (exit code 2 on a bad one)."""
     a = build_parser(program_name(argv)).parse_args(argv)
     check_args(a)
     return a
 
 
-def bad(a, msg):
+def bad(a: Args, msg: str) -> None:
+    """Stops with exit code 2 and the message, under the command's name."""
     engine.fail(a.prog, msg)
 
 
-def check_tests(a):
+def check_tests(a: Args) -> None:
+    """--tests: a comma-separated subset of the lab scenes, each once (a.test_list)."""
     words = a.tests.split(",")
     for word in words:
         if word not in TESTS:
@@ -150,7 +156,8 @@ def check_tests(a):
     a.test_list = words
 
 
-def check_numbers(a):
+def check_numbers(a: Args) -> None:
+    """Sizes, seeds, ranks, rates and damping within their ranges."""
     for option, value in (("--diameter", a.diameter), ("--height", a.height)):
         if not (math.isfinite(value) and value > 0):
             bad(a, "%s %g is not accepted; accepted: a length > 0 m" % (option, value))
@@ -168,7 +175,8 @@ def check_numbers(a):
         bad(a, "--alpha %g is not accepted; accepted: local damping in [0, 1)" % a.alpha)
 
 
-def check_confining(a):
+def check_confining(a: Args) -> None:
+    """--confining: given exactly when triaxial or extension is run, and >= 0 MPa."""
     confined = [t for t in a.test_list if t in CONFINED_TESTS]
     if a.confining is None and confined:
         bad(a, "--tests %s: %s needs --confining [MPa], a stress >= 0"
@@ -180,7 +188,8 @@ def check_confining(a):
         bad(a, "--confining %g is not accepted; accepted: a stress >= 0 MPa" % a.confining)
 
 
-def check_vars(a):
+def check_vars(a: Args) -> None:
+    """--var NAME=VALUE entries (a.scene_vars), none of the layout's own variables."""
     a.scene_vars = []
     for entry in a.var:
         name, sep, value = entry.partition("=")
@@ -193,7 +202,8 @@ def check_vars(a):
         a.scene_vars.append((name, value))
 
 
-def check_files(a):
+def check_files(a: Args) -> None:
+    """--preset, --material and --exe; the paths made absolute."""
     if a.preset not in PRESETS:
         bad(a, "--preset %s is not accepted; accepted: %s" % (a.preset, " | ".join(PRESETS)))
     if a.material is not None:
@@ -208,7 +218,8 @@ def check_files(a):
     a.exe, a.out = os.path.abspath(a.exe), os.path.abspath(a.out)
 
 
-def check_args(a):
+def check_args(a: Args) -> None:
+    """Every check of the options; the first failing one stops with exit code 2."""
     check_tests(a)
     check_numbers(a)
     check_confining(a)
@@ -223,22 +234,22 @@ def check_args(a):
 class Progress:
     """The command's lines: `PROG [k/4] stage (elapsed N s)` and `PROG: message`."""
 
-    def __init__(self, prog: str):
+    def __init__(self, prog: str) -> None:
         self.prog, self.t0 = prog, int(time.time())
 
-    def stage(self, k: int, what: str):
+    def stage(self, k: int, what: str) -> None:
         self.say("%s [%d/4] %s (elapsed %d s)" % (self.prog, k, what, int(time.time()) - self.t0))
 
-    def info(self, msg: str):
+    def info(self, msg: str) -> None:
         self.say("%s: %s" % (self.prog, msg))
 
-    def warn(self, msg: str):
+    def warn(self, msg: str) -> None:
         sys.stdout.flush()
         sys.stderr.write("%s: %s\n" % (self.prog, msg))
         sys.stderr.flush()
 
     @staticmethod
-    def say(line: str):
+    def say(line: str) -> None:
         sys.stdout.write(line + "\n")
         sys.stdout.flush()
 
@@ -247,7 +258,8 @@ class Progress:
 # 1. Specimens
 # ----------------------------------------------------------------------------
 
-def sample_of_shape(a, shape: str) -> engine.Sample:
+def sample_of_shape(a: Args, shape: str) -> engine.Sample:
+    """The specimen of a shape: the cylinder D x H, the disc D x D/2, the beam 5W x W x W."""
     if shape == "disc":
         return engine.Sample("quick", a.seed, shape="disc", diameter=a.diameter)
     if shape == "prism":
@@ -257,6 +269,7 @@ def sample_of_shape(a, shape: str) -> engine.Sample:
 
 
 def describe_sample(sample: engine.Sample) -> str:
+    """The specimen's shape and size, for the genesis line."""
     size = sample.size
     if sample.shape == "disc":
         return "D = %g m, thickness %g m disc" % (size["diameter"], 0.5 * size["diameter"])
@@ -278,7 +291,8 @@ def cached(path: str, sample: engine.Sample, progress: Progress) -> bool:
     return True
 
 
-def make_sample(a, sample: engine.Sample, path: str, progress: Progress):
+def make_sample(a: Args, sample: engine.Sample, path: str, progress: Progress) -> None:
+    """`softbond sample` into path (its output in OUT/genesis*.log), then spec.json."""
     name = os.path.basename(path)
     log_path = os.path.join(a.out, "genesis.log" if name == "sample" else "genesis-%s.log"
                             % sample.shape)
@@ -297,7 +311,7 @@ def make_sample(a, sample: engine.Sample, path: str, progress: Progress):
     engine.write_json_atomic(os.path.join(path, "spec.json"), sample.spec)
 
 
-def ensure_samples(a, progress: Progress) -> Dict[str, dict]:
+def ensure_samples(a: Args, progress: Progress) -> Dict[str, dict]:
     """{shape: {"path", "made"}} of the specimens the tests need, made where not cached."""
     samples = {}
     for shape in sorted({SHAPE_OF_TEST[t] for t in a.test_list}):
@@ -314,7 +328,7 @@ def ensure_samples(a, progress: Progress) -> Dict[str, dict]:
 # 2. The scenes
 # ----------------------------------------------------------------------------
 
-def scene_command(a, test: str, sample_dir: str, resume: bool) -> List[str]:
+def scene_command(a: Args, test: str, sample_dir: str, resume: bool) -> List[str]:
     """The scene's command line, in the order examples/berea/run-quick always used."""
     d0 = engine.sample_info(sample_dir).get("diameter_m")   # None for a prism
     cmd = []
@@ -338,7 +352,7 @@ def scene_command(a, test: str, sample_dir: str, resume: bool) -> List[str]:
     return cmd + ["-log", "none", "-screen", "/dev/null"]
 
 
-def plan_test(a, test: str, sample: dict, progress: Progress) -> Optional[bool]:
+def plan_test(a: Args, test: str, sample: dict, progress: Progress) -> Optional[bool]:
     """None if the test is kept from before, else whether it resumes from its checkpoint
     (a test that starts afresh has its directory removed)."""
     run_dir = os.path.join(a.out, test)
@@ -355,7 +369,7 @@ def plan_test(a, test: str, sample: dict, progress: Progress) -> Optional[bool]:
     return False
 
 
-def pump(stream, path: str):
+def pump(stream: BinaryIO, path: str) -> None:
     """Copies a child's stderr to path and to this process's stderr, as it comes."""
     with open(path, "wb") as copy:
         while True:
@@ -393,7 +407,8 @@ def error_lines(stderr_path: str) -> List[str]:
     return picked or lines[-5:]
 
 
-def report_failure(a, test: str, rc: int, progress: Progress):
+def report_failure(a: Args, test: str, rc: int, progress: Progress) -> None:
+    """The failed test, its exit code and ERROR lines, and where its full output is."""
     stderr_path = os.path.join(a.out, "%s.stderr" % test)
     progress.warn("%s run failed (exit code %d); its error:" % (test, rc))
     sys.stderr.write("".join(line + "\n" for line in error_lines(stderr_path)))
@@ -402,7 +417,7 @@ def report_failure(a, test: str, rc: int, progress: Progress):
     sys.stderr.flush()
 
 
-def stage_name(a, todo: List[str]) -> str:
+def stage_name(a: Args, todo: List[str]) -> str:
     """'UCS and UTS in parallel (preset standard)', or with --np N > 1
     'UCS on N ranks (preset standard), then UTS'."""
     names = [t.upper() for t in (todo or a.test_list)]
@@ -414,7 +429,7 @@ def stage_name(a, todo: List[str]) -> str:
     return "%s and %s in parallel (preset %s)" % (", ".join(names[:-1]), names[-1], a.preset)
 
 
-def run_tests(a, samples: Dict[str, dict], progress: Progress):
+def run_tests(a: Args, samples: Dict[str, dict], progress: Progress) -> None:
     """Runs the tests not kept from before: side by side with --np 1, else one by one."""
     plans = {t: plan_test(a, t, samples[SHAPE_OF_TEST[t]], progress) for t in a.test_list}
     todo = [t for t in a.test_list if plans[t] is not None]
@@ -442,7 +457,7 @@ def run_tests(a, samples: Dict[str, dict], progress: Progress):
         raise RunFailed(None)
 
 
-def print_done_lines(a):
+def print_done_lines(a: Args) -> None:
     """The scenes' LAB_DONE lines (their log.lammps), as run-quick printed them."""
     for test in a.test_list:
         try:
@@ -460,6 +475,7 @@ def print_done_lines(a):
 # ----------------------------------------------------------------------------
 
 def run_tool(args: List[str], stdout_path: str, stderr_path: str, mode: str = "w") -> int:
+    """The exit code of a toolkit subcommand run as a child, its output to the two files."""
     with open(stdout_path, mode) as out, open(stderr_path, mode) as err:
         proc = interrupts.start(repo.toolkit(*args), stdout=out, stderr=err)
         try:
@@ -468,7 +484,8 @@ def run_tool(args: List[str], stdout_path: str, stderr_path: str, mode: str = "w
             interrupts.done(proc)
 
 
-def analyze_tests(a):
+def analyze_tests(a: Args) -> None:
+    """`softbond analyze` of every test (OUT/<test>/analyze.txt, analyze.log)."""
     for test in a.test_list:
         run_dir = os.path.join(a.out, test)
         rc = run_tool(["analyze", run_dir], os.path.join(run_dir, "analyze.txt"),
@@ -477,7 +494,7 @@ def analyze_tests(a):
             raise RunFailed("analyze failed on %s (see analyze.log)" % run_dir)
 
 
-def render_test(a, test: str):
+def render_test(a: Args, test: str) -> None:
     """The picture at 80 % post-peak with the particles; without them if that fails."""
     run_dir = os.path.join(a.out, test)
     log = os.path.join(run_dir, "render.log")
@@ -487,7 +504,8 @@ def render_test(a, test: str):
         run_tool(args[:5] + ["--particles", "none"] + args[5:], log, log, mode="a")
 
 
-def render_tests(a, progress: Progress):
+def render_tests(a: Args, progress: Progress) -> None:
+    """The pictures of every test side by side; a line for each one that is missing."""
     threads = [threading.Thread(target=render_test, args=(a, t), daemon=True)
                for t in a.test_list]
     for thread in threads:
@@ -515,13 +533,15 @@ def load_test(out: str, test: str) -> dict:
     return docs
 
 
-def report_no_peak(prog: str, test: str, stop: dict):
+def report_no_peak(prog: str, test: str, stop: dict) -> None:
+    """Why a test has no strength: its stop reason and strain."""
     sys.stderr.write("%s: %s stopped by %s at strain %.4g (max %.4g) before its peak and "
                      "80 %% post-peak: no strength, no ratio\n"
                      % (prog, test, stop["reason"], stop["strain"], stop["max_strain"]))
 
 
-def if_reached(doc: dict, key: str):
+def if_reached(doc: dict, key: str) -> Optional[float]:
+    """A peak value of a test's summary, or None when it stopped before its peak."""
     return doc["summary"][key] if doc["reached"] else None
 
 
@@ -540,6 +560,7 @@ def ucs_uts_keys(runs: Dict[str, dict]) -> dict:
 
 
 def elastic_keys(runs: Dict[str, dict]) -> dict:
+    """E, nu, the crack shares eta and the peak strains, in run-quick's order."""
     u, t = runs.get("ucs"), runs.get("uts")
     s = {}
     if u:
@@ -581,6 +602,7 @@ def other_test_entry(doc: dict) -> dict:
 
 
 def cracks_and_rates(runs: Dict[str, dict]) -> dict:
+    """80 % post-peak reached by all, crack counts and strain rates of ucs and uts."""
     s = {"reached_80_post_peak": all(bool(d["summary"].get("reached_80_post_peak"))
                                      for d in runs.values())}
     for test in ("ucs", "uts"):
@@ -593,7 +615,8 @@ def cracks_and_rates(runs: Dict[str, dict]) -> dict:
     return s
 
 
-def build_summary(a, runs: Dict[str, dict], samples: Dict[str, dict], times: List[int]) -> dict:
+def build_summary(a: Args, runs: Dict[str, dict], samples: Dict[str, dict],
+                  times: List[int]) -> dict:
     """OUT/summary.json: run-quick's keys for ucs and uts, one entry per other test; the
     specimen, time step and bond count are those of the first test."""
     first = runs[a.test_list[0]]["test"]   # the specimen and set-up of the first test
@@ -619,7 +642,7 @@ def build_summary(a, runs: Dict[str, dict], samples: Dict[str, dict], times: Lis
     return s
 
 
-def write_summary(a, samples: Dict[str, dict], times: List[int]) -> int:
+def write_summary(a: Args, samples: Dict[str, dict], times: List[int]) -> int:
     """Writes and prints OUT/summary.json; 0, or 3 if a test did not reach its peak."""
     runs = {t: load_test(a.out, t) for t in a.test_list}
     for test, doc in runs.items():
@@ -637,7 +660,8 @@ def write_summary(a, samples: Dict[str, dict], times: List[int]) -> int:
 # The command
 # ----------------------------------------------------------------------------
 
-def run(a) -> int:
+def run(a: Args) -> int:
+    """The four stages: genesis, the scenes, the analysis and pictures, the summary."""
     progress = Progress(a.prog)
     os.makedirs(a.out, exist_ok=True)
     stale = os.path.join(a.out, "summary.json")
@@ -660,6 +684,7 @@ def run(a) -> int:
 
 
 def main(argv: List[str]) -> int:
+    """`softbond run`: 0, 1 a failed step, 2 a bad argument, 3 a test without its peak."""
     a = parse_args(argv)
     try:
         return run(a)

@@ -17,6 +17,7 @@ HINTED_MODULES = (
     "softbond.interrupts",
     "softbond.envelope",
     "softbond.toughness",
+    "softbond.labrun",
     "softbond.paraview.crack_common",
     "softbond.paraview.crack_state",
     "softbond.paraview.render_cracks",

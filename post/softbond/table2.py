@@ -21,13 +21,13 @@ def load(run_dir):
         with open(path) as f:
             return json.load(f)
     except (OSError, ValueError) as e:
-        sys.stderr.write("table2: error: cannot read %s (%s)\n" % (path, e))
+        sys.stderr.write("softbond table2: error: cannot read %s (%s)\n" % (path, e))
         sys.exit(2)
 
 
 def main(argv):
     if not argv or argv[0] in ("-h", "--help"):
-        sys.stdout.write(__doc__)
+        sys.stdout.write("usage: softbond table2 RUN_DIR [RUN_DIR ...]\n\n" + __doc__)
         return 0 if argv else 2
     runs = [(os.path.basename(os.path.normpath(d)), load(d)) for d in argv]
     width = max(12, max(len(n) for n, _ in runs) + 2)

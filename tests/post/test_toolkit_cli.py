@@ -15,7 +15,8 @@ WRAPPERS = {"examples/genesis/make-sample": "sample", "post/analyze-run": "analy
             "post/table3": "table3", "examples/calibrate/run": "calibrate",
             "examples/reproduce/run": "reproduce", "examples/accuracy-cost/run": "accuracy-cost",
             "examples/genesis/attribution": "attribution", "examples/envelope/run": "envelope",
-            "examples/toughness/run": "toughness"}
+            "examples/toughness/run": "toughness", "examples/benchmark/run": "benchmark",
+            "examples/scale/run": "scale", "examples/berea/table2": "table2"}
 # Subcommands whose --help needs pvbatch (render passes --help to the ParaView script).
 NEEDS_PARAVIEW = {"render"}
 

@@ -151,10 +151,11 @@ def material_vars(a, p):
 def evaluate(study, a, p):
     v = dict(sb.BASELINE_VARS)
     v.update(material_vars(a, p))
-    bond = p["sigma"] * (1.0 + p["chi"]) / p["Ec"]
+    def stop(base):  # engine.hard_stop_strain with Eb = Ec (material_vars)
+        return sb.hard_stop_strain(base, p["sigma"], p["chi"], p["Ec"])
     sample = sb.Sample(a.scale, a.seed)
-    jobs = [sb.Job("ucs", sample, dict(v, maxstrain=max(0.03, 3 * bond)), label="ucs"),
-            sb.Job("uts", sample, dict(v, maxstrain=max(0.01, 3 * bond)), label="uts")]
+    jobs = [sb.Job("ucs", sample, dict(v, maxstrain=stop(0.03)), label="ucs"),
+            sb.Job("uts", sample, dict(v, maxstrain=stop(0.01)), label="uts")]
     res = study.run(jobs, lambda j, r: "%s=%s" % (j.test, "%.4g MPa" % sb.strength_mpa(r)
                                                   if sb.strength_mpa(r) else "no peak"))
     row = sb.pair_row({}, res[jobs[0].key], res[jobs[1].key])

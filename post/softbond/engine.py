@@ -50,12 +50,6 @@ SCALES = {
     "paper": {"diameter": 0.04, "height": 0.08},
 }
 
-# The Berea sandstone material of Ma & Huang Table 1 in the scenes' variable
-# names (examples/lab/material.in defaults).  SI units.
-TABLE1 = {"Ec": 20e9, "kappa": 4.0, "mu": 0.5, "Eb": 20e9, "kappab": 4.0,
-          "sigma": 15e6, "sigsd": 1.5e6, "tau": 320e6, "tausd": 32e6, "chi": 6.67,
-          "rho": 2630}
-
 # Scene settings of the README's baseline (softbond run, post/softbond/labrun.py).
 BASELINE_VARS = {"rate": 2, "alpha": 0.7, "seed": 4711, "vtkevery": 1000000000}
 # Passed to every test but not part of its identity: the engine re-runs a killed
@@ -97,7 +91,7 @@ def write_json_atomic(path, doc):
     os.replace(tmp, path)
 
 
-def read_material(path):
+def read_material(path, literal_ints=False):
     """Variables of a material snippet (`variable NAME index VALUE` lines)."""
     if not os.path.isfile(path):
         raise StudyError("--material %s: no such file (a snippet of 'variable NAME index "
@@ -111,8 +105,46 @@ def read_material(path):
             if len(words) != 4 or words[0] != "variable" or words[2] not in ("index", "equal"):
                 raise StudyError("--material %s line %d: expected 'variable NAME index VALUE', "
                                  "got: %s" % (path, n, line.strip()))
-            out[words[1]] = float(words[3]) if _is_number(words[3]) else words[3]
+            out[words[1]] = _value(words[3], literal_ints)
     return out
+
+
+def _value(text, literal_ints):
+    """A snippet's value: a float when it is a number (an int for an integer literal when
+    literal_ints: 2630 stays 2630, as the value is part of a job's identity), else the text."""
+    if literal_ints:
+        try:
+            return int(text)
+        except ValueError:
+            pass
+    return float(text) if _is_number(text) else text
+
+
+# The Berea sandstone material of Ma & Huang Table 1 in the scenes' variable names: the
+# lab scenes' defaults, read from the one file that states them.  SI units.
+TABLE1_SNIPPET = os.path.join(LAB, "table1.in")
+
+
+def hard_stop_strain(base, sigma_pa, chi, eb_pa, failmult=3.0, tau_pa=None, kappab=None):
+    """The hard stop on a test's loading strain [-]: failmult x the strain at which a bond
+    has lost all its normal strength, sigma (1 + chi)/Eb (Eq. 1 with softening), but at
+    least base.  With tau_pa and kappab it is the scenes' own rule for `maxstrain 0`
+    (fix softbond/labtest, examples/lab/material.in), which also takes failmult x the
+    shear failure strain tau kappab/Eb (Eq. 2).  The study drivers pass the tension-only
+    stop as `maxstrain`: the shear term (0.192 on Table 1, ten times the tensile one) would
+    run their tests far past the peak."""
+    if tau_pa is None:
+        return max(base, failmult * (sigma_pa * (1.0 + chi) / eb_pa))
+    # the scenes' rule as contact_models/physics/lab_test_rule.h computes it
+    return max(base, failmult * sigma_pa * (1.0 + chi) / eb_pa, failmult * tau_pa * kappab / eb_pa)
+
+
+def material_hard_stop(v, base):
+    """hard_stop_strain (tension only, failmult 3) of the scene variables v, Table 1 where
+    v has no value."""
+    def get(name):
+        return float(v.get(name, TABLE1[name]))
+    return hard_stop_strain(base, get("sigma"), get("chi"), get("Eb"))
 
 
 def read_materials(entries):
@@ -133,6 +165,9 @@ def _is_number(text):
         return True
     except ValueError:
         return False
+
+
+TABLE1 = read_material(TABLE1_SNIPPET, literal_ints=True)
 
 
 def git_commit():

@@ -144,14 +144,13 @@ def series_vars(chi: float, varpi: float) -> Dict[str, float]:
 
 
 def max_strain(v: Dict[str, Any], test: str, stress_mpa: Optional[float] = None) -> float:
-    """Hard stop well past the peak: 3 x the bond failure strain sigma (1 + chi)/Eb and at
-    least 3 % (1 % in tension and extension); in triaxial compression also sigma3 / 2 GPa (the
-    peak strain grows with the confinement: 2.4 % at 100 MPa on the quick Table 1 cylinder)."""
-    sigma = float(v.get("sigma", sb.TABLE1["sigma"]))
-    bond = sigma * (1.0 + float(v.get("chi", sb.TABLE1["chi"]))) / float(v.get("Eb", sb.TABLE1["Eb"]))
+    """Hard stop well past the peak (engine.hard_stop_strain): 3 x the bond failure strain
+    sigma (1 + chi)/Eb and at least 3 % (1 % in tension and extension); in triaxial
+    compression also sigma3 / 2 GPa (the peak strain grows with the confinement: 2.4 % at
+    100 MPa on the quick Table 1 cylinder)."""
     if test != "triaxial":
-        return max(0.01, 3.0 * bond)
-    return max(0.03, 3.0 * bond, (stress_mpa or 0.0) / 2000.0)
+        return sb.material_hard_stop(v, 0.01)
+    return max(sb.material_hard_stop(v, 0.03), (stress_mpa or 0.0) / 2000.0)
 
 
 def jobs_for(a: argparse.Namespace) -> List[sb.Job]:

@@ -125,14 +125,11 @@ def scene_vars(chi, varpi, a):
     return v
 
 
-def max_strains(chi, v):
-    """Hard stops well past the peak for every chi: 3x the bond failure strain
-    sigma (1 + chi)/Eb (a chain of bonds each at delta_c) and at least the
+def max_strains(v):
+    """Hard stops well past the peak for every chi (engine.hard_stop_strain): 3x the bond
+    failure strain sigma (1 + chi)/Eb (a chain of bonds each at delta_c) and at least the
     scenes' own defaults (3 % in compression, 1 % in tension)."""
-    sigma = float(v.get("sigma", sb.TABLE1["sigma"]))
-    eb = float(v.get("Eb", sb.TABLE1["Eb"]))
-    bond = sigma * (1.0 + chi) / eb
-    return max(0.03, 3.0 * bond), max(0.01, 3.0 * bond)
+    return sb.material_hard_stop(v, 0.03), sb.material_hard_stop(v, 0.01)
 
 
 def jobs_for(a):
@@ -153,7 +150,7 @@ def jobs_for(a):
 def point_jobs(a, chi, varpi, seed):
     """The UCS and the direct tension test of one grid point."""
     v = scene_vars(chi, varpi, a)
-    ms_c, ms_t = max_strains(chi, v)
+    ms_c, ms_t = max_strains(v)
     point = {"chi": chi, "varpi": varpi, "seed": seed}
     for test, ms in (("ucs", ms_c), ("uts", ms_t)):
         job = sb.Job(test, sb.Sample(a.scale, seed), dict(v, maxstrain=ms), point=point,

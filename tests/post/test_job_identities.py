@@ -41,7 +41,8 @@ def driver_keys():
             j.key for j in envelope.jobs_for(envelope.parse_args(["--study", "all"]))],
         "toughness --seeds 2": [
             j.key for j in toughness.jobs_for(toughness.parse_args(["--seeds", "2"]))],
-        "calibrate --E --nu --ucs --uts (Table 1 start)": calibrate_keys(["--E", "17.27e9", "--nu", "0.30", "--ucs", "87.16e6", "--uts", "6.90e6"]),
+        "calibrate --E --nu --ucs --uts (Table 1 start)": calibrate_keys(
+            ["--E", "17.27e9", "--nu", "0.30", "--ucs", "87.16e6", "--uts", "6.90e6"]),
     }
 
 

@@ -22,9 +22,8 @@ from softbond import repo
 import argparse
 import csv
 import os
-import re
-import sys
 
+from softbond import accuracy_report
 from softbond import engine as sb
 
 PROG = "softbond accuracy-cost"
@@ -321,25 +320,6 @@ def unique(jobs):
 # Results
 # ----------------------------------------------------------------------------
 
-CRIT_RE = re.compile(r"critical time step (\S+) s .*timestep (\S+) s = (\S+) of it")
-
-
-def critical_step(res):
-    """(critical step [s], used fraction of it) from the run's log.lammps: the
-    first report made at the run's own time step (test.json timestep_s)."""
-    log = os.path.join(res.get("run_dir", ""), "log.lammps")
-    dt = res.get("test_json", {}).get("timestep_s")
-    try:
-        with open(log, errors="replace") as f:
-            for line in f:
-                m = CRIT_RE.search(line)
-                if m and dt and abs(float(m.group(2)) - dt) <= 1e-5 * dt:
-                    return float(m.group(1)), float(m.group(3))
-    except OSError:
-        pass
-    return None, None
-
-
 def describe(job, res):
     s = sb.strength_mpa(res)
     value = "%.4g MPa" % s if s is not None else \
@@ -367,8 +347,8 @@ def main(argv):
         r = results.get(j.key)
         if r is not None:
             r["run_dir"] = os.path.join(study.dir, "runs", j.key)
-    from softbond import accuracy_report as ar
-    missing = ar.write(a, jobs, results, study.dir, sys.modules[__name__])
+    missing = accuracy_report.write(a, jobs, results, study.dir, accuracy_report.PresetRows(
+        PRESETS, PRESET_ORDER, CANDIDATES, tuple(BEREA_OPTIONS)))
     print("%s: %s/results.csv, RESULTS.md (%d of %d tests missing or failed)"
           % (PROG, study.dir, missing, len(jobs)))
     return 1 if missing and not a.report_only else 0

@@ -14,7 +14,9 @@ on the same specimen.
 import math
 import os
 import platform
+import re
 import time
+from typing import Dict, NamedTuple, Tuple
 
 from softbond import engine as sb
 
@@ -43,11 +45,38 @@ KNOB_TITLES = {
 }
 
 
-def row_of(job, point, res, mod):
+class PresetRows(NamedTuple):
+    """What the preset and model-option tables list (accuracy_cost's grid)."""
+    presets: Dict[str, dict]             # name: {rate, dtfrac, alpha, rotation}
+    preset_order: Tuple[str, ...]
+    candidates: Tuple[Tuple[float, float], ...]   # (rate [1/s], time-step fraction)
+    berea_options: Tuple[str, ...]       # names of the model options
+
+
+CRIT_RE = re.compile(r"critical time step (\S+) s .*timestep (\S+) s = (\S+) of it")
+
+
+def critical_step(res):
+    """(critical step [s], used fraction of it) from the run's log.lammps: the
+    first report made at the run's own time step (test.json timestep_s)."""
+    log = os.path.join(res.get("run_dir", ""), "log.lammps")
+    dt = res.get("test_json", {}).get("timestep_s")
+    try:
+        with open(log, errors="replace") as f:
+            for line in f:
+                m = CRIT_RE.search(line)
+                if m and dt and abs(float(m.group(2)) - dt) <= 1e-5 * dt:
+                    return float(m.group(1)), float(m.group(3))
+    except OSError:
+        pass
+    return None, None
+
+
+def row_of(job, point, res):
     s = (res or {}).get("summary", {}) if res and "error" not in res else {}
     strength = sb.strength_mpa(res) if res else None
     ok = strength is not None
-    crit, frac = mod.critical_step(res) if res and "error" not in res else (None, None)
+    crit, frac = critical_step(res) if res and "error" not in res else (None, None)
     smp = (res or {}).get("sample", {})
     rmean = smp.get("radius_mean_m")
     tj = (res or {}).get("test_json", {})
@@ -78,11 +107,11 @@ def row_of(job, point, res, mod):
     }
 
 
-def collect(jobs, results, mod):
+def collect(jobs, results):
     rows = []
     for j in jobs:
         for p in j.points:
-            rows.append(row_of(j, p, results.get(j.key), mod))
+            rows.append(row_of(j, p, results.get(j.key)))
     return rows
 
 
@@ -202,7 +231,7 @@ def pair_cost(rows, knob, value):
             c[0]["wall_s"] + c[1]["wall_s"])
 
 
-def preset_table(rows, mod):
+def preset_table(rows, grid: PresetRows):
     lines = ["## Presets on the quick Berea pair (D = 24 mm, genesis seed 1, bond seed 4711)",
              "", "Errors and speed-ups against `publication`; the scatter is the noise "
              "floor's (D/d = 8 specimen, above).", ""]
@@ -213,9 +242,9 @@ def preset_table(rows, mod):
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     sc_c = scatter(rows, "ucs", "strength_mpa", "%")[0]
     sc_t = scatter(rows, "uts", "strength_mpa", "%")[0]
-    entries = [("preset", n, mod.PRESETS[n]) for n in mod.PRESET_ORDER]
+    entries = [("preset", n, grid.presets[n]) for n in grid.preset_order]
     entries += [("candidate", "rate %g, dt %g" % c, {"rate": c[0], "dtfrac": c[1],
-                                                     "alpha": 0.7}) for c in mod.CANDIDATES]
+                                                     "alpha": 0.7}) for c in grid.candidates]
     for knob, name, p in entries:
         c, t, cpu, wall = pair_cost(rows, knob, name)
         if c is None:
@@ -236,7 +265,7 @@ def preset_table(rows, mod):
     return lines
 
 
-def berea_option_table(rows, mod):
+def berea_option_table(rows, grid: PresetRows):
     """Model options on the quick Berea pair against the same pair with the defaults
     (the `standard` preset's point: exact rotation, LIGGGHTS's friction spring)."""
     lines = ["## Model options on the quick Berea pair (D = 24 mm, standard preset)", "",
@@ -247,7 +276,7 @@ def berea_option_table(rows, mod):
     base = pair_cost(rows, "preset", "standard")
     sc_c = scatter(rows, "ucs", "strength_mpa", "%")[0]
     sc_t = scatter(rows, "uts", "strength_mpa", "%")[0]
-    for name in mod.BEREA_OPTIONS:
+    for name in grid.berea_options:
         c, t, cpu, _ = pair_cost(rows, "berea option", name)
         if c is None or base[0] is None:
             lines.append("| %s | not run yet |" % name)
@@ -369,8 +398,10 @@ PLOTS = [("ucs", "strength_mpa", "strength"), ("uts", "strength_mpa", "strength"
 # The report
 # ----------------------------------------------------------------------------
 
-def write(a, jobs, results, out_dir, mod):
-    rows = collect(jobs, results, mod)
+def write(a, jobs, results, out_dir: str, grid: PresetRows) -> int:
+    """results.csv, RESULTS.md and the plots in out_dir; returns the number of tests that
+    are missing or failed."""
+    rows = collect(jobs, results)
     sb.write_csv(os.path.join(out_dir, "results.csv"), rows, CSV_COLUMNS)
     knobs = [k for k in a.knobs if any(r["knob"] == k for r in rows)]
     units = {q[0]: q[2] for q in QUANTITIES}
@@ -392,8 +423,8 @@ def write(a, jobs, results, out_dir, mod):
         if knob == "rate" and min(values) != refv:
             lines += convergence_table(rows, values, refv, ("ucs", "uts"))
     if a.mode != "tiny":
-        lines += preset_table(rows, mod)
-        lines += berea_option_table(rows, mod)
+        lines += preset_table(rows, grid)
+        lines += berea_option_table(rows, grid)
     if pngs:
         lines += ["## Error against cost", ""]
         lines += ["![%s](%s)" % (label, name) for label, name in pngs] + [""]

@@ -6,12 +6,21 @@ import os
 import time
 
 from softbond import engine as sb
+from softbond import paper
 
 NOTES = os.path.join(repo.GENESIS, "attribution_notes.md")
 QUANTS = ("young_gpa", "poisson", "ucs_mpa", "uts_mpa", "ratio", "ucs_peak_strain", "porosity",
           "coordination", "z_bonded", "bend_mean_ucs", "bend_dominated_ucs", "bend_mean_uts")
 HEAD = ("E (GPa)", "ν", "UCS (MPa)", "UTS (MPa)", "UCS/UTS", "ε_peak UCS (%)", "porosity",
         "Z ball–ball", "Z bonded", "bending share UCS", "bending-dominated UCS", "bending share UTS")
+
+
+def table2_text():
+    """Ma & Huang's Table 2 as the report's introduction states it (paper_values.csv)."""
+    pv = paper.paper_values()
+    return ", ".join(label % paper.paper_value("table2", key, pv) for label, key in (
+        ("E %.2f GPa", "young_gpa"), ("ν %.2f", "poisson"), ("UCS %.2f MPa", "ucs_mpa"),
+        ("UTS %.2f MPa", "uts_mpa"), ("UCS/UTS %.2f", "ratio")))
 
 
 def cell(q, ms):
@@ -34,9 +43,8 @@ def report(a, rows, study_dir):
              "`examples/genesis/attribution` (%s UTC; %d runs). Quick cylinder D 24 mm, "
              "H 48 mm unless the factor changes the specimen; Table 1 parameters (χ = 6.67, "
              "ϖ = 21.33), strain rate 2 /s, α = 0.7, bond seed 4711; values are the mean ± half "
-             "range over the genesis seeds that finished (1 or 2). The paper: E 17.27 GPa, "
-             "ν 0.30, UCS 87.16 MPa, UTS 6.90 MPa, UCS/UTS 12.63."
-             % (time.strftime("%Y-%m-%d %H:%M", time.gmtime()), len(rows)), ""]
+             "range over the genesis seeds that finished (1 or 2). The paper: %s."
+             % (time.strftime("%Y-%m-%d %H:%M", time.gmtime()), len(rows), table2_text()), ""]
     if os.path.isfile(NOTES):
         with open(NOTES) as f:
             lines += [f.read().rstrip(), ""]

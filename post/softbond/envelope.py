@@ -35,6 +35,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from softbond import engine as sb
 from softbond import envelope_fit as env
+from softbond import paper
 
 PROG = "softbond envelope"
 CALIBRATED = os.path.join(sb.REPO, "examples", "calibrate", "berea-quick.in")
@@ -319,8 +320,10 @@ def fit_row(name: str, f: Dict[str, Any]) -> Dict[str, Any]:
 # The paper's claims (Ma & Huang, sections 4 and 5)
 # ----------------------------------------------------------------------------
 
-CUTOFF_SIGMA1_MPA = 60.0   # "sigma1 <= 60 MPa in this case"
-PHI_PAPER_DEG = (35.0, 36.0)
+_PV = paper.paper_values()
+CUTOFF_SIGMA1_MPA = paper.paper_value("envelope", "cutoff_end_sigma1_mpa", _PV)  # "sigma1 <= 60 MPa"
+PHI_PAPER_DEG = (paper.paper_value("envelope", "phi_low_deg", _PV),
+                 paper.paper_value("envelope", "phi_high_deg", _PV))
 PHI_MARGIN_DEG = 1.0       # agreement band around the paper's range
 PHI_SAME_DEG = 2.0         # "about the same"
 
@@ -359,8 +362,8 @@ def claim_phi(fits: Dict[str, Dict[str, Any]], name: str = "table1") -> Tuple[st
         return "not run", "no Mohr-Coulomb fit of %s" % name
     lo, hi = PHI_PAPER_DEG
     ok = lo - PHI_MARGIN_DEG <= phi <= hi + PHI_MARGIN_DEG
-    return ("agrees" if ok else "differs"), "phi = %.1f deg (paper 35-36 deg, band +-%g deg)" % (
-        phi, PHI_MARGIN_DEG)
+    return ("agrees" if ok else "differs"), "phi = %.1f deg (paper %g-%g deg, band +-%g deg)" % (
+        phi, lo, hi, PHI_MARGIN_DEG)
 
 
 def claim_phi_chi0(fits: Dict[str, Dict[str, Any]]) -> Tuple[str, str]:

@@ -13,14 +13,12 @@ overlay the paper's values (examples/reproduce/paper_values.csv) on ours.
 See examples/reproduce/README.md.
 """
 
-from softbond import repo
 import argparse
-import csv
 import math
 import os
-import sys
 
 from softbond import engine as sb
+from softbond import paper, reproduce_report
 
 PROG = "softbond reproduce"
 INF = float("inf")  # varpi -> infinity: shearFailure off
@@ -169,26 +167,6 @@ def describe(job, res):
 
 
 # ----------------------------------------------------------------------------
-# Paper values
-# ----------------------------------------------------------------------------
-
-def paper_values():
-    rows = []
-    with open(os.path.join(repo.EXAMPLES, "reproduce", "paper_values.csv")) as f:
-        for r in csv.DictReader(f):
-            r["chi"] = float(r["chi"]) if r["chi"] else None
-            r["varpi"] = float(r["varpi"]) if r["varpi"] else None
-            r["value"] = float(r["value"])
-            rows.append(r)
-    return rows
-
-
-def paper_lookup(pv, study, quantity):
-    return {(r["chi"], r["varpi"]): r["value"] for r in pv
-            if r["quantity"] == quantity and study in r["study"].split("|")}
-
-
-# ----------------------------------------------------------------------------
 # Reports
 # ----------------------------------------------------------------------------
 
@@ -215,22 +193,8 @@ def rows_for(study, a, results_by_key, jobs):
     return rows
 
 
-def stats(rows, key):
-    """{(chi, varpi): (mean, half range, n)} of column key over seeds."""
-    return {k: sb.mean_spread([r[key] for r in g])
-            for k, g in sb.group(rows, ("chi", "varpi")).items()}
-
-
-def pm(ms, digits=3):
-    m, s, n = ms if ms else (None, None, 0)
-    if m is None:
-        return "–"
-    return ("%.*g ± %.*g" % (digits, m, 2, s)) if n > 1 else "%.*g" % (digits, m)
-
-
 def write_report(study, a, rows, pv, out_dir, wall_total):
-    from softbond import reproduce_report as rr
-    text = rr.report(study, a, rows, pv, out_dir, wall_total, sys.modules[__name__])
+    text = reproduce_report.report(study, a, rows, pv, out_dir, wall_total, list(grid(study, a)))
     tmp = os.path.join(out_dir, "REPORT.md.tmp")
     with open(tmp, "w") as f:
         f.write(text)
@@ -248,7 +212,7 @@ def main(argv):
         results = {j.key: study.result(j) for j in jobs}
     else:
         results = study.run(jobs, describe)
-    pv = paper_values()
+    pv = paper.paper_values()
     failed = 0
     for s in a.studies:
         out_dir = os.path.join(study.dir, s)

@@ -9,7 +9,10 @@ import math
 import os
 import time
 
+from typing import List, Tuple
+
 from softbond import engine as sb
+from softbond.paper import paper_lookup
 
 INF = float("inf")
 QUANTITIES = (("ucs_mpa", "UCS (MPa)"), ("uts_mpa", "UTS (MPa)"), ("ratio", "UCS/UTS"),
@@ -24,14 +27,21 @@ def val(ms):
     return ms[0] if ms and ms[0] is not None else None
 
 
-def report(study, a, rows, pv, out_dir, wall_total, drv):
-    # the whole grid, so that points not run yet show as "–" and verdicts over a partial
-    # series say so
-    keys = sorted({(r["chi"], r["varpi"]) for r in rows} | set(drv.grid(study, a)),
-                  key=lambda k: (k[1], k[0]))
-    st = {q: drv.stats(rows, q) for q, _ in QUANTITIES + (("young_gpa", ""),)}
-    paper = {q: drv.paper_lookup(pv, study, q) for q, _ in QUANTITIES}
-    n_grid = sum(1 for _ in drv.grid(study, a)) * a.seeds
+def stats(rows, key):
+    """{(chi, varpi): (mean, half range, n)} of column key over seeds."""
+    return {k: sb.mean_spread([r[key] for r in g])
+            for k, g in sb.group(rows, ("chi", "varpi")).items()}
+
+
+def report(study: str, a, rows: List[dict], pv: List[dict], out_dir: str, wall_total: float,
+           grid: List[Tuple[float, float]]) -> str:
+    """REPORT.md of one study: rows (pair_row of each point and seed), pv (paper.paper_values),
+    grid the study's (chi, varpi) points, so that points not run yet show as "–" and verdicts
+    over a partial series say so."""
+    keys = sorted({(r["chi"], r["varpi"]) for r in rows} | set(grid), key=lambda k: (k[1], k[0]))
+    st = {q: stats(rows, q) for q, _ in QUANTITIES + (("young_gpa", ""),)}
+    paper = {q: paper_lookup(pv, study, q) for q, _ in QUANTITIES}
+    n_grid = len(grid) * a.seeds
     loads = [r.get("load") for r in rows if r.get("load") is not None]
     lines = [
         "# %s: our results beside Ma & Huang" % study,
@@ -127,6 +137,17 @@ WHY_FACTOR = (" The factor is the same with brittle bonds, at both specimen size
               "summary in examples/reproduce/results/README.md.")
 
 
+def paper_peak(paper, varpi):
+    """(chi*, ratio) of the paper's largest UCS/UTS at this varpi (paper_values.csv)."""
+    return max(((c, v) for (c, w), v in paper["ratio"].items() if w == varpi),
+               key=lambda x: x[1])
+
+
+def paper_first_shear(paper, q, varpi):
+    """Smallest chi at which the paper's shear share q exceeds 0 at this varpi."""
+    return min(c for (c, w), v in paper[q].items() if w == varpi and v > 0)
+
+
 def claims_table3(keys, st, paper, rows):
     out = []
     rel = [(k, val(st["ratio"].get(k)) / paper["ratio"][k]) for k in keys
@@ -140,10 +161,11 @@ def claims_table3(keys, st, paper, rows):
                       worst[0][0], verdict(within == len(rel)),
                       "" if within == len(rel) else WHY_FACTOR))
     s = series(st, "ratio", varpi=10.0)
+    chi_star, top = paper_peak(paper, 10.0)
     if len(s) >= 3:
         best = max(s, key=lambda x: x[1])
-        out.append("- The ratio peaks at χ* ≈ 20 for ϖ = 10 (paper: 18.63 at χ = 20): ours "
-                   "peaks at χ = %g with %.3g. %s%s" % (best[0], best[1],
+        out.append("- The ratio peaks at χ* ≈ %g for ϖ = 10 (paper: %g at χ = %g): ours "
+                   "peaks at χ = %g with %.3g. %s%s" % (chi_star, top, chi_star, best[0], best[1],
                                                         verdict(15 <= best[0] <= 25),
                                                         unmeasured(keys, st, 10.0)))
     u = series(st, "ucs_mpa", varpi=10.0)
@@ -157,15 +179,21 @@ def claims_table3(keys, st, paper, rows):
     es = series(st, "eta_st_80_pct", varpi=10.0)
     first = [c for c, e in es if e > 0]
     if es:
-        out.append("- η_st first exceeds 0 at χ = %s (paper: 25, i.e. above χ* = 20)."
-                   % ("%g" % first[0] if first else "none in the grid"))
+        out.append("- η_st first exceeds 0 at χ = %s (paper: %g, i.e. above χ* = %g)."
+                   % ("%g" % first[0] if first else "none in the grid",
+                      paper_first_shear(paper, "eta_st_80_pct", 10.0), chi_star))
     return out or ["- No finished points yet."]
+
+
+# (chi, varpi from which the paper's Fig. 6 ratio is on its plateau): the §4 rows of
+# paper_values.csv, which give the plateau's value.
+PLATEAU_REACHED_AT = ((0.0, 2.0), (2.0, 6.67), (6.67, 10.0))
 
 
 def claims_fig6(keys, st, paper, rows):
     out = []
-    plateau_paper = {0: (5.07, 2), 2: (8.95, 6.67), 6.67: (12.63, 10)}
-    for chi, (pv, wp) in plateau_paper.items():
+    for chi, wp in PLATEAU_REACHED_AT:
+        pv = paper["ratio"][(chi, wp)]
         s = series(st, "ratio", chi=chi)
         if len(s) < 2:
             continue
@@ -216,7 +244,8 @@ def fmt_opt(v):
 
 def claims_fig11(keys, st, paper, rows):
     out = []
-    for w, chi_p in ((3.33, 5), (10.0, 20)):
+    for w in (3.33, 10.0):
+        chi_p = paper_peak(paper, w)[0]
         s = series(st, "ratio", varpi=w)
         if len(s) >= 3:
             best = max(s, key=lambda x: x[1])

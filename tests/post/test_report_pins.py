@@ -16,7 +16,7 @@ import unittest
 from unittest import mock
 
 from softbond import accuracy_cost, accuracy_report, attribution_report, reproduce
-from softbond import reproduce_report, table2, table3
+from softbond import paper, reproduce_report, table2, table3
 from softbond import engine as sb
 
 PINNED = os.path.join(os.path.dirname(os.path.abspath(__file__)), "pinned")
@@ -68,9 +68,10 @@ def reproduce_args(seeds):
 
 def reproduce_text(study, out_dir):
     a, rows = reproduce_rows(study)
-    pv = reproduce.paper_values()
+    pv = paper.paper_values()
     with fixed_clock():
-        text = reproduce_report.report(study, a, rows, pv, out_dir, 1234.0, reproduce)
+        text = reproduce_report.report(study, a, rows, pv, out_dir, 1234.0,
+                                       list(reproduce.grid(study, a)))
     sb.write_csv(os.path.join(out_dir, "results.csv"), rows, reproduce.COLUMNS)
     with open(os.path.join(out_dir, "results.csv")) as f:
         return text + "\n---- results.csv\n" + f.read()
@@ -108,7 +109,9 @@ def accuracy_text(out_dir):
     a = types.SimpleNamespace(mode="quick", knobs=["rate", "dtfrac"],
                               grid={"rate": ([2, 1], 2), "dtfrac": ([0.46, 0.9], 0.46)})
     with fixed_clock():
-        missing = accuracy_report.write(a, jobs, results, out_dir, accuracy_cost)
+        missing = accuracy_report.write(a, jobs, results, out_dir, accuracy_report.PresetRows(
+            accuracy_cost.PRESETS, accuracy_cost.PRESET_ORDER, accuracy_cost.CANDIDATES,
+            tuple(accuracy_cost.BEREA_OPTIONS)))
     with open(os.path.join(out_dir, "RESULTS.md")) as f:
         text = "\n".join("Machine: (masked)" if ln.startswith("Machine: ") else ln
                          for ln in f.read().split("\n"))

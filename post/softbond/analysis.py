@@ -732,11 +732,6 @@ def summarize(run: Run) -> Dict[str, Any]:
     return summary
 
 
-def strength_mpa(summary: Dict[str, Any]) -> Optional[float]:
-    """The peak strength of a summary, whichever key holds it."""
-    return summary.get("ucs_mpa", summary.get("uts_mpa"))
-
-
 def volumetric_strain(curve: Columns, test: Dict[str, Any]) -> np.ndarray:
     """eps_v = eps_ax - 2 * sign * eps_lat, signed like strain_axial
     (sign = poisson_sign: lateral expansion reduces a compressive eps_v)."""

@@ -50,25 +50,32 @@ def save(figure: Figure, path: str, fmt: str = "png", dpi: int = 150) -> str:
 def overlay(xs_ours: ArrayLike, ys_ours: ArrayLike, err_ours: Optional[ArrayLike],
             xs_paper: Optional[ArrayLike], ys_paper: Optional[ArrayLike], xlabel: str = "",
             ylabel: str = "", title: str = "", label_ours: str = "this model",
-            label_paper: str = "Ma & Huang", axes: Optional[Axes] = None) -> Tuple[Figure, Axes]:
+            label_paper: str = "Ma & Huang", axes: Optional[Axes] = None,
+            colour_ours: str = OURS_COLOUR, colour_paper: str = PAPER_COLOUR,
+            paper_marker_size: Optional[float] = None,
+            legend_fontsize: Optional[float] = None) -> Tuple[Figure, Axes]:
     """Our points (with error bars err_ours, or None) against the paper's.
 
-    The paper's values are drawn as open red squares joined by a dashed
-    line, ours as black dots with error bars joined by a solid line.
-    Returns (figure, axes).
+    The paper's values are drawn as open squares joined by a dashed line
+    (red unless colour_paper), ours as dots with error bars joined by a
+    solid line (black unless colour_ours); an empty series is not drawn.
+    Called again on the same axes it adds a series (the study reports'
+    one colour per curve).  Returns (figure, axes).
     """
     figure, axes = _figure_and_axes(axes)
-    axes.errorbar(xs_ours, ys_ours, yerr=err_ours, fmt="o-",
-                  color=OURS_COLOUR, capsize=3, label=label_ours)
+    if len(xs_ours):
+        axes.errorbar(xs_ours, ys_ours, yerr=err_ours, fmt="o-",
+                      color=colour_ours, capsize=3, label=label_ours)
     if xs_paper is not None and len(xs_paper):
-        axes.plot(xs_paper, ys_paper, "s--", color=PAPER_COLOUR,
-                  markerfacecolor="none", label=label_paper)
+        axes.plot(xs_paper, ys_paper, "s--", color=colour_paper,
+                  markerfacecolor="none", label=label_paper,
+                  **({"markersize": paper_marker_size} if paper_marker_size else {}))
     axes.set_xlabel(xlabel)
     axes.set_ylabel(ylabel)
     if title:
         axes.set_title(title)
     axes.grid(alpha=0.3)
-    axes.legend()
+    axes.legend(fontsize=legend_fontsize)
     return figure, axes
 
 

@@ -289,27 +289,17 @@ def _plt():
 
 def line_plot(out_dir, name, title, xlabel, ylabel, curves, logx=False):
     """curves: [(label, [(x, mean, spread)], [(x, paper)])]; returns the file name."""
-    plt = _plt()
-    fig, ax = plt.subplots(figsize=(7, 4.8), dpi=110)
+    from softbond import plots
+    fig, ax = _plt().subplots(figsize=(7, 4.8), dpi=110)
     for i, (label, ours, paper) in enumerate(curves):
-        color = "C%d" % i
-        if ours:
-            xs, ys, es = zip(*ours)
-            ax.errorbar(xs, ys, yerr=es, marker="o", color=color, capsize=3,
-                        label="ours, %s" % label)
-        if paper:
-            px, py = zip(*paper)
-            ax.plot(px, py, "s--", color=color, mfc="none", ms=7, label="paper, %s" % label)
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title)
+        xs, ys, es = zip(*ours) if ours else ((), (), ())
+        px, py = zip(*paper) if paper else (None, None)
+        plots.overlay(xs, ys, es, px, py, xlabel, ylabel, title, "ours, %s" % label,
+                      "paper, %s" % label, axes=ax, colour_ours="C%d" % i,
+                      colour_paper="C%d" % i, paper_marker_size=7, legend_fontsize=8)
     if logx:
         ax.set_xscale("symlog", linthresh=1.0)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out_dir, name))
-    plt.close(fig)
+    plots.save(fig, os.path.join(out_dir, name), dpi=110)
     return name
 
 

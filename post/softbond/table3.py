@@ -11,6 +11,7 @@ from collections import defaultdict
 
 
 from softbond import analysis as sp
+from softbond import engine as sb
 
 PAIRED_TESTS = ("ucs", "uts")
 CSV_HEADER = ["tau_over_sigma", "chi", "ucs_mpa", "uts_mpa", "ucs_over_uts",
@@ -24,8 +25,9 @@ def progress(message):
 
 
 def mean_or_none(values):
-    values = [v for v in values if v is not None]
-    return sum(values) / len(values) if values else None
+    """Mean over the runs of a point, None ignored: the study engine's mean_spread, as the
+    reproduction driver's Table 3 (examples/reproduce) averages its seeds."""
+    return sb.mean_spread(values)[0]
 
 
 def collect(run_dirs):

@@ -143,11 +143,14 @@ def describe(job, res):
 
 
 # ----------------------------------------------------------------------------
-# Bending share of the failure stretch (Eq. 1), from cracks.csv
+# Bending fraction of the failure stretch (Eq. 1), from cracks.csv
 # ----------------------------------------------------------------------------
 
-def bending_shares(run_dir, step_limit, beta):
-    """beta R|theta| / (delta_n + beta R|theta|) of each tensile crack up to a step."""
+def stretch_bending_fractions(run_dir, step_limit, beta):
+    """beta R|theta| / (delta_n + beta R|theta|) of each tensile crack up to a step: the
+    bending part of the failure stretch as Eq. 1 weighs it (with the scene's beta, signed
+    delta_n).  Not the crack table's `bending_share` (analysis.py), which has no beta, takes
+    |delta_n| and counts every crack."""
     out = []
     path = os.path.join(run_dir, "cracks.csv")
     if not os.path.isfile(path):
@@ -165,7 +168,8 @@ def bending_shares(run_dir, step_limit, beta):
     return out
 
 
-def share_stats(values):
+def fraction_stats(values):
+    """(mean, median, share above 0.5) of the fractions; Nones without any."""
     if not values:
         return None, None, None
     v = sorted(values)
@@ -183,7 +187,7 @@ def row_for(point, ucs, uts, settings_by_label, study_dir):
             continue
         run_dir = os.path.join(study_dir, "runs", res["key"])
         peak = res["summary"].get("peak_step")
-        m, med, dom = share_stats(bending_shares(run_dir, peak, beta))
+        m, med, dom = fraction_stats(stretch_bending_fractions(run_dir, peak, beta))
         row["bend_mean_%s" % test] = m
         row["bend_median_%s" % test] = med
         row["bend_dominated_%s" % test] = dom

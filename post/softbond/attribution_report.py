@@ -1,5 +1,5 @@
 """STUDY.md of examples/genesis/attribution: one table per factor, effects on E and
-on UCS/UTS against the baseline, bending share of the failure stretch."""
+on UCS/UTS against the baseline, bending fraction of the failure stretch."""
 
 from softbond import repo
 import os
@@ -12,7 +12,8 @@ NOTES = os.path.join(repo.GENESIS, "attribution_notes.md")
 QUANTS = ("young_gpa", "poisson", "ucs_mpa", "uts_mpa", "ratio", "ucs_peak_strain", "porosity",
           "coordination", "z_bonded", "bend_mean_ucs", "bend_dominated_ucs", "bend_mean_uts")
 HEAD = ("E (GPa)", "ν", "UCS (MPa)", "UTS (MPa)", "UCS/UTS", "ε_peak UCS (%)", "porosity",
-        "Z ball–ball", "Z bonded", "bending share UCS", "bending-dominated UCS", "bending share UTS")
+        "Z ball–ball", "Z bonded", "bending fraction UCS", "bending-dominated UCS",
+        "bending fraction UTS")
 
 
 def table2_text():
@@ -65,9 +66,11 @@ def report(a, rows, study_dir):
     for (factor, label), s in stats.items():
         lines.append("| %s | %s | " % (factor, label) +
                      " | ".join(cell(q, s[q]) for q in QUANTS) + " |")
-    lines += ["", "Bending share: β R̄|θ̄| / (δn + β R̄|θ̄|) at the break (the two terms of "
-              "Eq. 1), mean over the tensile micro-cracks up to the peak; bending-dominated: "
-              "the fraction of them with a share above 0.5. `results.csv` has every run "
+    lines += ["", "Bending fraction of the failure stretch: β R̄|θ̄| / (δn + β R̄|θ̄|) at the "
+              "break (the two terms of Eq. 1), mean over the tensile micro-cracks up to the "
+              "peak; bending-dominated: the fraction of them with a value above 0.5 (not the "
+              "crack table's `bending_share`, which has no β and counts every crack). "
+              "`results.csv` has every run "
               "(seed, stop reasons, crack counts, wall and CPU time).", ""]
     return "\n".join(lines) + "\n"
 

@@ -25,7 +25,6 @@ import sys
 from softbond import engine as sb
 
 PROG = "softbond attribution"
-TAU_BASE = 320e6
 MEAN_DIAMETER = 0.8e-3 + 1.328e-3  # mean particle diameter of U[0.8, 1.328] mm radii [m]
 
 

@@ -366,7 +366,7 @@ def report(a, history, status, best, doc):
 
 
 def start_params(a):
-    p = {"Ec": 20e9, "kappa": 4.0, "sigma": 15e6, "chi": 6.67}
+    p = {k: sb.TABLE1[k] for k in ("Ec", "kappa", "sigma", "chi")}
     for k in p:
         if k in a.start_vars:
             p[k] = float(a.start_vars[k])

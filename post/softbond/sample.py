@@ -45,6 +45,7 @@ import time
 from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from softbond import interrupts, point_contact, repo
+from softbond.engine import TABLE1
 
 HERE = repo.GENESIS
 REPO = repo.REPO
@@ -88,10 +89,13 @@ def parse_args(argv: List[str]) -> argparse.Namespace:
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--np", type=int, default=1, help="MPI ranks (1)")
     # advanced settings (defaults are the project's choices)
-    p.add_argument("--density", type=float, default=2630.0, help="particle density [kg/m3] (2630)")
-    p.add_argument("--contact-modulus", type=float, default=20e9,
-                   help="E_c of ball-ball and ball-wall contacts during genesis [Pa] (20e9)")
-    p.add_argument("--stiffness-ratio", type=float, default=4.0, help="kn/ks [-] (4)")
+    p.add_argument("--density", type=float, default=float(TABLE1["rho"]),
+                   help="particle density [kg/m3] (Table 1: %g)" % TABLE1["rho"])
+    p.add_argument("--contact-modulus", type=float, default=TABLE1["Ec"],
+                   help="E_c of ball-ball and ball-wall contacts during genesis [Pa] (Table 1: %g)"
+                   % TABLE1["Ec"])
+    p.add_argument("--stiffness-ratio", type=float, default=TABLE1["kappa"],
+                   help="kn/ks [-] (Table 1: %g)" % TABLE1["kappa"])
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-] (0.7)")
     p.add_argument("--floater-limit", type=float, default=0.01,
                    help="accepted floater fraction [-] (0.01)")

@@ -49,6 +49,9 @@ def collect(run_dirs):
 
 
 def table_row(key, by_test):
+    """One Table 3 row: means over the point's runs (engine.mean_spread, as the reproduction
+    driver averages its seeds).  UCS/UTS is the ratio of the means: the run directories are
+    not paired by seed, whereas examples/reproduce averages each seed's ratio."""
     ucs_runs, uts_runs = by_test.get("ucs", []), by_test.get("uts", [])
     for test, runs in (("ucs", ucs_runs), ("uts", uts_runs)):
         if len(runs) > 1:

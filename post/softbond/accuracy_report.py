@@ -16,7 +16,7 @@ import os
 import platform
 import re
 import time
-from typing import Dict, NamedTuple, Tuple
+from typing import Dict, NamedTuple, Optional, Tuple
 
 from softbond import engine as sb
 
@@ -56,7 +56,7 @@ class PresetRows(NamedTuple):
 CRIT_RE = re.compile(r"critical time step (\S+) s .*timestep (\S+) s = (\S+) of it")
 
 
-def critical_step(res):
+def critical_step(res: dict) -> Tuple[Optional[float], Optional[float]]:
     """(critical step [s], used fraction of it) from the run's log.lammps: the
     first report made at the run's own time step (test.json timestep_s)."""
     log = os.path.join(res.get("run_dir", ""), "log.lammps")

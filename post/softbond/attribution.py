@@ -22,6 +22,8 @@ import math
 import os
 import sys
 
+from typing import List, Optional, Tuple
+
 from softbond import engine as sb
 
 PROG = "softbond attribution"
@@ -145,7 +147,8 @@ def describe(job, res):
 # Bending fraction of the failure stretch (Eq. 1), from cracks.csv
 # ----------------------------------------------------------------------------
 
-def stretch_bending_fractions(run_dir, step_limit, beta):
+def stretch_bending_fractions(run_dir: str, step_limit: Optional[float],
+                              beta: float) -> List[float]:
     """beta R|theta| / (delta_n + beta R|theta|) of each tensile crack up to a step: the
     bending part of the failure stretch as Eq. 1 weighs it (with the scene's beta, signed
     delta_n).  Not the crack table's `bending_share` (analysis.py), which has no beta, takes
@@ -167,7 +170,7 @@ def stretch_bending_fractions(run_dir, step_limit, beta):
     return out
 
 
-def fraction_stats(values):
+def fraction_stats(values: List[float]) -> Tuple[Optional[float], Optional[float], Optional[float]]:
     """(mean, median, share above 0.5) of the fractions; Nones without any."""
     if not values:
         return None, None, None

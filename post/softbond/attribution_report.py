@@ -16,7 +16,7 @@ HEAD = ("E (GPa)", "ν", "UCS (MPa)", "UTS (MPa)", "UCS/UTS", "ε_peak UCS (%)",
         "bending fraction UTS")
 
 
-def table2_text():
+def table2_text() -> str:
     """Ma & Huang's Table 2 as the report's introduction states it (paper_values.csv)."""
     pv = paper.paper_values()
     return ", ".join(label % paper.paper_value("table2", key, pv) for label, key in (

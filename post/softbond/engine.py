@@ -20,6 +20,7 @@ library only: drivers that plot import matplotlib themselves.
 """
 
 import fcntl
+from typing import Any, Dict, Optional
 import hashlib
 from softbond import repo
 import json
@@ -91,7 +92,7 @@ def write_json_atomic(path, doc):
     os.replace(tmp, path)
 
 
-def read_material(path, literal_ints=False):
+def read_material(path: str, literal_ints: bool = False) -> Dict[str, Any]:
     """Variables of a material snippet (`variable NAME index VALUE` lines)."""
     if not os.path.isfile(path):
         raise StudyError("--material %s: no such file (a snippet of 'variable NAME index "
@@ -125,7 +126,8 @@ def _value(text, literal_ints):
 TABLE1_SNIPPET = os.path.join(LAB, "table1.in")
 
 
-def hard_stop_strain(base, sigma_pa, chi, eb_pa, failmult=3.0, tau_pa=None, kappab=None):
+def hard_stop_strain(base: float, sigma_pa: float, chi: float, eb_pa: float, failmult: float = 3.0,
+                     tau_pa: Optional[float] = None, kappab: Optional[float] = None) -> float:
     """The hard stop on a test's loading strain [-]: failmult x the strain at which a bond
     has lost all its normal strength, sigma (1 + chi)/Eb (Eq. 1 with softening), but at
     least base.  With tau_pa and kappab it is the scenes' own rule for `maxstrain 0`
@@ -139,7 +141,7 @@ def hard_stop_strain(base, sigma_pa, chi, eb_pa, failmult=3.0, tau_pa=None, kapp
     return max(base, failmult * sigma_pa * (1.0 + chi) / eb_pa, failmult * tau_pa * kappab / eb_pa)
 
 
-def material_hard_stop(v, base):
+def material_hard_stop(v: Dict[str, Any], base: float) -> float:
     """hard_stop_strain (tension only, failmult 3) of the scene variables v, Table 1 where
     v has no value."""
     def get(name):

@@ -17,6 +17,8 @@ import argparse
 import math
 import os
 
+from typing import Any, Dict, Tuple
+
 from softbond import engine as sb
 from softbond import paper, reproduce_report
 
@@ -123,7 +125,7 @@ def scene_vars(chi, varpi, a):
     return v
 
 
-def max_strains(v):
+def max_strains(v: Dict[str, Any]) -> Tuple[float, float]:
     """Hard stops well past the peak for every chi (engine.hard_stop_strain): 3x the bond
     failure strain sigma (1 + chi)/Eb (a chain of bonds each at delta_c) and at least the
     scenes' own defaults (3 % in compression, 1 % in tension)."""

@@ -9,7 +9,7 @@ import math
 import os
 import time
 
-from typing import List, Tuple
+from typing import Dict, List, Tuple
 
 from softbond import engine as sb
 from softbond.paper import paper_lookup
@@ -27,7 +27,7 @@ def val(ms):
     return ms[0] if ms and ms[0] is not None else None
 
 
-def stats(rows, key):
+def stats(rows: List[dict], key: str) -> Dict[Tuple, Tuple]:
     """{(chi, varpi): (mean, half range, n)} of column key over seeds."""
     return {k: sb.mean_spread([r[key] for r in g])
             for k, g in sb.group(rows, ("chi", "varpi")).items()}
@@ -137,13 +137,13 @@ WHY_FACTOR = (" The factor is the same with brittle bonds, at both specimen size
               "summary in examples/reproduce/results/README.md.")
 
 
-def paper_peak(paper, varpi):
+def paper_peak(paper: Dict[str, Dict[Tuple, float]], varpi: float) -> Tuple[float, float]:
     """(chi*, ratio) of the paper's largest UCS/UTS at this varpi (paper_values.csv)."""
     return max(((c, v) for (c, w), v in paper["ratio"].items() if w == varpi),
                key=lambda x: x[1])
 
 
-def paper_first_shear(paper, q, varpi):
+def paper_first_shear(paper: Dict[str, Dict[Tuple, float]], q: str, varpi: float) -> float:
     """Smallest chi at which the paper's shear share q exceeds 0 at this varpi."""
     return min(c for (c, w), v in paper[q].items() if w == varpi and v > 0)
 

@@ -131,7 +131,8 @@ def attribution_text(out_dir):
                          "z_bonded": 4.9, "bend_mean_ucs": 0.2 + 0.1 * k,
                          "bend_dominated_ucs": 0.1, "bend_mean_uts": None if k == 2 else 0.3})
     a = types.SimpleNamespace()
-    with fixed_clock(), mock.patch.object(attribution_report, "NOTES", os.path.join(out_dir, "none")):
+    no_notes = mock.patch.object(attribution_report, "NOTES", os.path.join(out_dir, "none"))
+    with fixed_clock(), no_notes:
         return attribution_report.report(a, rows, out_dir)
 
 

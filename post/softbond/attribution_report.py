@@ -1,17 +1,27 @@
 """STUDY.md of examples/genesis/attribution: one table per factor, effects on E and
-on UCS/UTS against the baseline, bending share of the failure stretch."""
+on UCS/UTS against the baseline, bending fraction of the failure stretch."""
 
 from softbond import repo
 import os
 import time
 
 from softbond import engine as sb
+from softbond import paper
 
 NOTES = os.path.join(repo.GENESIS, "attribution_notes.md")
 QUANTS = ("young_gpa", "poisson", "ucs_mpa", "uts_mpa", "ratio", "ucs_peak_strain", "porosity",
           "coordination", "z_bonded", "bend_mean_ucs", "bend_dominated_ucs", "bend_mean_uts")
 HEAD = ("E (GPa)", "ν", "UCS (MPa)", "UTS (MPa)", "UCS/UTS", "ε_peak UCS (%)", "porosity",
-        "Z ball–ball", "Z bonded", "bending share UCS", "bending-dominated UCS", "bending share UTS")
+        "Z ball–ball", "Z bonded", "bending fraction UCS", "bending-dominated UCS",
+        "bending fraction UTS")
+
+
+def table2_text() -> str:
+    """Ma & Huang's Table 2 as the report's introduction states it (paper_values.csv)."""
+    pv = paper.paper_values()
+    return ", ".join(label % paper.paper_value("table2", key, pv) for label, key in (
+        ("E %.2f GPa", "young_gpa"), ("ν %.2f", "poisson"), ("UCS %.2f MPa", "ucs_mpa"),
+        ("UTS %.2f MPa", "uts_mpa"), ("UCS/UTS %.2f", "ratio")))
 
 
 def cell(q, ms):
@@ -34,9 +44,8 @@ def report(a, rows, study_dir):
              "`examples/genesis/attribution` (%s UTC; %d runs). Quick cylinder D 24 mm, "
              "H 48 mm unless the factor changes the specimen; Table 1 parameters (χ = 6.67, "
              "ϖ = 21.33), strain rate 2 /s, α = 0.7, bond seed 4711; values are the mean ± half "
-             "range over the genesis seeds that finished (1 or 2). The paper: E 17.27 GPa, "
-             "ν 0.30, UCS 87.16 MPa, UTS 6.90 MPa, UCS/UTS 12.63."
-             % (time.strftime("%Y-%m-%d %H:%M", time.gmtime()), len(rows)), ""]
+             "range over the genesis seeds that finished (1 or 2). The paper: %s."
+             % (time.strftime("%Y-%m-%d %H:%M", time.gmtime()), len(rows), table2_text()), ""]
     if os.path.isfile(NOTES):
         with open(NOTES) as f:
             lines += [f.read().rstrip(), ""]
@@ -57,9 +66,11 @@ def report(a, rows, study_dir):
     for (factor, label), s in stats.items():
         lines.append("| %s | %s | " % (factor, label) +
                      " | ".join(cell(q, s[q]) for q in QUANTS) + " |")
-    lines += ["", "Bending share: β R̄|θ̄| / (δn + β R̄|θ̄|) at the break (the two terms of "
-              "Eq. 1), mean over the tensile micro-cracks up to the peak; bending-dominated: "
-              "the fraction of them with a share above 0.5. `results.csv` has every run "
+    lines += ["", "Bending fraction of the failure stretch: β R̄|θ̄| / (δn + β R̄|θ̄|) at the "
+              "break (the two terms of Eq. 1), mean over the tensile micro-cracks up to the "
+              "peak; bending-dominated: the fraction of them with a value above 0.5 (not the "
+              "crack table's `bending_share`, which has no β and counts every crack). "
+              "`results.csv` has every run "
               "(seed, stop reasons, crack counts, wall and CPU time).", ""]
     return "\n".join(lines) + "\n"
 

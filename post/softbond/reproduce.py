@@ -13,14 +13,14 @@ overlay the paper's values (examples/reproduce/paper_values.csv) on ours.
 See examples/reproduce/README.md.
 """
 
-from softbond import repo
 import argparse
-import csv
 import math
 import os
-import sys
+
+from typing import Any, Dict, Tuple
 
 from softbond import engine as sb
+from softbond import paper, reproduce_report
 
 PROG = "softbond reproduce"
 INF = float("inf")  # varpi -> infinity: shearFailure off
@@ -125,14 +125,11 @@ def scene_vars(chi, varpi, a):
     return v
 
 
-def max_strains(chi, v):
-    """Hard stops well past the peak for every chi: 3x the bond failure strain
-    sigma (1 + chi)/Eb (a chain of bonds each at delta_c) and at least the
+def max_strains(v: Dict[str, Any]) -> Tuple[float, float]:
+    """Hard stops well past the peak for every chi (engine.hard_stop_strain): 3x the bond
+    failure strain sigma (1 + chi)/Eb (a chain of bonds each at delta_c) and at least the
     scenes' own defaults (3 % in compression, 1 % in tension)."""
-    sigma = float(v.get("sigma", sb.TABLE1["sigma"]))
-    eb = float(v.get("Eb", sb.TABLE1["Eb"]))
-    bond = sigma * (1.0 + chi) / eb
-    return max(0.03, 3.0 * bond), max(0.01, 3.0 * bond)
+    return sb.material_hard_stop(v, 0.03), sb.material_hard_stop(v, 0.01)
 
 
 def jobs_for(a):
@@ -153,7 +150,7 @@ def jobs_for(a):
 def point_jobs(a, chi, varpi, seed):
     """The UCS and the direct tension test of one grid point."""
     v = scene_vars(chi, varpi, a)
-    ms_c, ms_t = max_strains(chi, v)
+    ms_c, ms_t = max_strains(v)
     point = {"chi": chi, "varpi": varpi, "seed": seed}
     for test, ms in (("ucs", ms_c), ("uts", ms_t)):
         job = sb.Job(test, sb.Sample(a.scale, seed), dict(v, maxstrain=ms), point=point,
@@ -169,26 +166,6 @@ def describe(job, res):
     eta = res.get("summary", {}).get("eta_pct_80")
     return "%s %s %s=%s eta80=%s%%" % ("/".join(job.studies), job.label, job.test, value,
                                       "%.3g" % eta if eta is not None else "-")
-
-
-# ----------------------------------------------------------------------------
-# Paper values
-# ----------------------------------------------------------------------------
-
-def paper_values():
-    rows = []
-    with open(os.path.join(repo.EXAMPLES, "reproduce", "paper_values.csv")) as f:
-        for r in csv.DictReader(f):
-            r["chi"] = float(r["chi"]) if r["chi"] else None
-            r["varpi"] = float(r["varpi"]) if r["varpi"] else None
-            r["value"] = float(r["value"])
-            rows.append(r)
-    return rows
-
-
-def paper_lookup(pv, study, quantity):
-    return {(r["chi"], r["varpi"]): r["value"] for r in pv
-            if r["quantity"] == quantity and study in r["study"].split("|")}
 
 
 # ----------------------------------------------------------------------------
@@ -218,22 +195,8 @@ def rows_for(study, a, results_by_key, jobs):
     return rows
 
 
-def stats(rows, key):
-    """{(chi, varpi): (mean, half range, n)} of column key over seeds."""
-    return {k: sb.mean_spread([r[key] for r in g])
-            for k, g in sb.group(rows, ("chi", "varpi")).items()}
-
-
-def pm(ms, digits=3):
-    m, s, n = ms if ms else (None, None, 0)
-    if m is None:
-        return "–"
-    return ("%.*g ± %.*g" % (digits, m, 2, s)) if n > 1 else "%.*g" % (digits, m)
-
-
 def write_report(study, a, rows, pv, out_dir, wall_total):
-    from softbond import reproduce_report as rr
-    text = rr.report(study, a, rows, pv, out_dir, wall_total, sys.modules[__name__])
+    text = reproduce_report.report(study, a, rows, pv, out_dir, wall_total, list(grid(study, a)))
     tmp = os.path.join(out_dir, "REPORT.md.tmp")
     with open(tmp, "w") as f:
         f.write(text)
@@ -251,7 +214,7 @@ def main(argv):
         results = {j.key: study.result(j) for j in jobs}
     else:
         results = study.run(jobs, describe)
-    pv = paper_values()
+    pv = paper.paper_values()
     failed = 0
     for s in a.studies:
         out_dir = os.path.join(study.dir, s)

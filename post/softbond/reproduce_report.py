@@ -155,7 +155,7 @@ def claims_table3(keys, st, paper, rows):
     if rel:
         worst = max(rel, key=lambda x: abs(x[1] - 1))
         within = sum(1 for _, r in rel if abs(r - 1) <= 0.15)
-        out.append("- Each ratio within 15 %% of Table 3 (the issue's goal): %d of %d points; "
+        out.append("- Each ratio within 15 %% of Table 3 (the reproduction's target): %d of %d points; "
                    "ours/paper ranges %.2f – %.2f (worst at χ = %g). %s%s"
                    % (within, len(rel), min(r for _, r in rel), max(r for _, r in rel),
                       worst[0][0], verdict(within == len(rel)),

@@ -84,7 +84,7 @@ TEST(BondedBlock, VibratesWithoutDampingFor1e5StepsWithEnergyDriftBelowOnePercen
   double peak_bond = 0.0;
   for (const auto &r : rows) peak_bond = std::max(peak_bond, r[3]);
   EXPECT_GT(peak_bond, 0.2 * rows[0][5]) << "the block deforms (bond energy is exchanged)";
-  EXPECT_LT(max_relative_drift(rows, 5), 0.01);  // the 1 % bound
+  EXPECT_LT(max_relative_drift(rows, 5), 0.01);  // the required 1 % bound
 }
 
 TEST(BondedBlock, StaysStableAtNinetyPercentOfThePrintedCriticalTimestep) {

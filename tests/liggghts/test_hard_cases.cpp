@@ -87,7 +87,7 @@ TEST_P(SofteningCoefficient, PullBreaksInTensionOnTheEnvelopeWithoutNaN) {
     // within 1e-15 m of it (positions ~1e-3 m carry ~1e-18 m of rounding)
     // may fall on either side.
     if (std::fabs(delta - dc) < 1e-15) continue;
-    // 1e-6 F_max: the bound on the force-stretch curve
+    // 1e-6 F_max: the required bound on the force-stretch curve
     EXPECT_NEAR(-r[2], envelope(delta, chi, kl, fmax), 1e-6 * fmax) << "step " << r[0];
   }
 }

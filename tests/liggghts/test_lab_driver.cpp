@@ -85,7 +85,7 @@ bool has(const std::string &text, const std::string &part) {
 
 }  // namespace
 
-// The example: no -var labdir.  LIGGGHTS 3.8 names no variable in
+// The reported case: no -var labdir.  LIGGGHTS 3.8 names no variable in
 // "Substitution for illegal variable"; the scene's lab-check line does.
 TEST(LabDriver, MissingLabdirIsNamedOnStderrAndInTheLog) {
   const LabRun r = scene("nolabdir", "ucs", "-var sampledir . -var outdir out");

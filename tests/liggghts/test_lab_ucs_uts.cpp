@@ -215,7 +215,7 @@ TEST_F(LabTest, UtsStopsAtEightyPercentPostPeakAndAnalyzes) {
   EXPECT_GT(json_number(tj, "n_grip_top"), 10.0);
 }
 
-// The example on the tiny specimen: chi = 100, tau = 150 MPa.  The old
+// The reported case on the tiny specimen: chi = 100, tau = 150 MPa.  The old
 // fixed hard stop at 1 % strain stopped before the peak (at 15.7 MPa here);
 // the hard stop from the material, 3 sigma (1 + chi) / Eb = 0.227, lets the
 // test reach its peak (measured 19.15 MPa at 2.54 % strain) and 80 % of it

@@ -69,7 +69,7 @@ TEST(TwoParticleBond, PullToFailureFollowsAnalyticSofteningEnvelope) {
     const double delta = r[kDist] - 2 * R;
     max_err = std::max(max_err, std::fabs(-r[kFx] - envelope(delta)));
   }
-  // 1e-6 F_max: the bound; printed values carry 15 digits, the
+  // 1e-6 F_max: the required bound; printed values carry 15 digits, the
   // stretch is exact to ~1e-19 m (1e-12 of delta1).
   EXPECT_LT(max_err, 1e-6 * Fmax);
   EXPECT_NEAR(first_zero_step(rows), std::ceil(deltac / (0.01 * dt) / 10) * 10, 10.0)

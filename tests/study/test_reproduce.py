@@ -54,7 +54,7 @@ class ReproduceQualitativeBehaviour(unittest.TestCase):
 
     def test_tensile_strength_does_not_depend_on_strong_shear_bonds(self):
         # Fig. 11b: UTS does not depend on varpi once varpi >= 10 (no shear cracks in
-        # tension); 5 % is the bound (both runs share sample and bond seeds,
+        # tension); 5 % is the required bound (both runs share sample and bond seeds,
         # so only the shear strengths differ).
         rows = read_rows(os.path.join(self.out, "fig6", "results.csv"))
         a = num(point(rows, 6.67, 10.0), "uts_mpa")

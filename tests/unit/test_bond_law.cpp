@@ -1,4 +1,4 @@
-// Combined per-step bond law (Ma & Huang Sec. 2, doc/model.md §4, §7, §9): issue req. 7a.
+// Combined per-step bond law (Ma & Huang Sec. 2, doc/model.md §4, §7, §9).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,7 +68,7 @@ TEST(BondLaw, WorkOfSeparationEqualsHalfFmaxTimesCriticalStretch) {
   const double wb = 0.5 * f_max_N(c) * dc;
   // Trapezoid error: only the cell containing the kink at delta1 errs, by ~h^2(kn+ku)/8, i.e.
   // ~3e-10 of W_b for n = 1e5; the stretch d0 + delta - d0 adds ~1e-13 per cell. 1e-6 is the
-  // issue's requirement and leaves a wide margin.
+  // requirement and leaves a wide margin.
   EXPECT_NEAR(work, wb, 1e-6 * wb);
   // Bookkeeping of the law itself is exact: dissipated + released = W_b.
   EXPECT_NEAR(f.info.dissipated_J + f.info.released_J, wb, 1e-12 * wb);
@@ -337,7 +337,7 @@ TEST(BondLaw, LoadedPairRotatedRigidlyKeepsShearAndBendingMagnitudesInPlane) {
     ASSERT_EQ(f.broke, BondBreak::None);
   }
   // Exact rotations plus projections: only accumulated round-off (~1e-14) changes the
-  // magnitudes over 3600 steps; 1e-12 relative is the issue's objectivity requirement.
+  // magnitudes over 3600 steps; 1e-12 relative is the objectivity requirement.
   EXPECT_NEAR(softbond::norm3(h.shear_force_N), fs0, 1e-12 * fs0);
   EXPECT_NEAR(softbond::norm3(h.bend_moment_Nm), mb0, 1e-12 * mb0);
   EXPECT_NEAR(softbond::dot3(h.shear_force_N, h.normal_old), 0.0, 1e-12 * fs0);

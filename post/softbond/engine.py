@@ -510,15 +510,20 @@ def failure_reason(res):
     return "stopped: %s" % res.get("stop", {}).get("stop_reason", "no stop.json")
 
 
+# The keys of a run summary that hold its test's peak strength [MPa]; a test has one of them.
+STRENGTH_KEYS = ("ucs_mpa", "uts_mpa", "bts_mpa", "sigma1_peak_mpa", "nominal_peak_mpa")
+
+
+def summary_strength_mpa(summary: dict):
+    """The peak strength a run summary holds [MPa] (None if it holds none)."""
+    return next((summary[k] for k in STRENGTH_KEYS if summary.get(k) is not None), None)
+
+
 def strength_mpa(res):
     """The test's peak strength [MPa], or None when it did not get past its peak."""
     if not reached_post_peak(res):
         return None
-    s = res["summary"]
-    for key in ("ucs_mpa", "uts_mpa", "bts_mpa", "sigma1_peak_mpa", "nominal_peak_mpa"):
-        if s.get(key) is not None:
-            return s[key]
-    return None
+    return summary_strength_mpa(res["summary"])
 
 
 def pair_row(point, ucs, uts):

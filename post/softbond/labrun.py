@@ -580,8 +580,6 @@ def elastic_keys(runs: Dict[str, dict]) -> dict:
     return s
 
 
-# The strength of a test other than ucs and uts, by the first of these keys its summary has.
-STRENGTH_KEYS = ("sigma1_peak_mpa", "ucs_mpa", "bts_mpa", "nominal_peak_mpa", "uts_mpa")
 # Peak values of such a test (null before its peak), and its set-up (always there).
 OTHER_PEAK_KEYS = ("deviator_peak_mpa", "sigma3_failure_mpa", "kic_mpa_sqrt_m", "peak_load_n",
                    "peak_strain", "eta_pct_80")
@@ -591,7 +589,7 @@ OTHER_SETUP_KEYS = ("sigma3_mpa", "sigma1_mpa", "young_gpa", "poisson")
 def other_test_entry(doc: dict) -> dict:
     """The summary of a test other than ucs and uts."""
     summary = doc["summary"]
-    strength = next((summary[k] for k in STRENGTH_KEYS if summary.get(k) is not None), None)
+    strength = engine.summary_strength_mpa(summary)
     entry = {"strength_mpa": strength if doc["reached"] else None}
     for key in OTHER_SETUP_KEYS + OTHER_PEAK_KEYS:
         if key in summary:

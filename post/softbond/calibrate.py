@@ -3,6 +3,7 @@
   examples/calibrate/run --E 17.27e9 --nu 0.30 --ucs 87.16e6 --uts 6.90e6
       [--ratio R] [--peak-strain EPS] [--varpi 21.33] [--tol 0.03] [--budget 20]
       [--scale quick|paper|tiny] [--seed 1] [--start FILE] [--out DIR] [--name NAME]
+      [--kic K [--kic-test scb|beam] [--kic-size M]] [--phi DEG [--phi-confining 0,10,20]]
 
 Each run is a uniaxial compression and a direct tension test (in parallel) on one
 sample (made once, cached).  Four parameters are adjusted, each against the
@@ -13,6 +14,11 @@ model:
   sigma_c       -> UTS      (strengths are proportional to the bond strength; tau_c =
                              varpi sigma_c and both SDs stay 10 % of the means)
   chi           -> UCS/UTS  (the ratio rises with chi below chi*)
+and, with the optional targets (post/softbond/calibrate_targets.py), two more:
+  radius factor -> K_IC     (K_IC ~ UTS sqrt(grain size): every specimen's rmin and rmax
+                             scale by f; a notched SCB or beam test joins every run)
+  varpi         -> phi      (a lower tau_c/sigma_c fails bonds in shear and lowers the
+                             Mohr-Coulomb phi; triaxial tests join every run; mu is kept)
 Every step is a Newton step in log space (the ratio linearly) with a Jacobian that
 starts from the priors below (PRIOR) and is corrected by Broyden's update after each
 run; each parameter changes by at most a factor of 3 per step.  The run stops when every target is within --tol or after --budget runs.
@@ -34,6 +40,7 @@ import os
 import sys
 import time
 
+from softbond import calibrate_targets as extra
 from softbond import engine as sb
 
 PROG = "softbond calibrate"
@@ -41,7 +48,7 @@ PROG = "softbond calibrate"
 PARAMS = (("Ec", "E", 1.0, (1e8, 1e12)),
           ("kappa", "nu", 0.35, (1.0, 10.0)),
           ("sigma", "uts", 1.0, (1e5, 1e9)),
-          ("chi", "ratio", 3.0, (0.001, 100.0)))
+          ("chi", "ratio", 3.0, (0.001, 100.0))) + extra.PARAMS
 MAX_STEP = math.log(3.0)
 # Scene variables that follow from the fitted parameters (material_vars); a --start file's
 # other lines (dtfac, alpha, rate, mu, rho, ...) are passed to every test unchanged.
@@ -65,9 +72,11 @@ def parse_args(argv):
     p.add_argument("--out", help="output directory (out/calibrate/NAME)")
     p.add_argument("--name", default="material", help="name of the calibration (material)")
     p.add_argument("--jobs", type=int, default=2, help="tests side by side (2)")
+    extra.add_options(p)
     a = p.parse_args(argv)
     a.targets = targets(a)
     check(a)
+    extra.check(PROG, a)
     a.out = a.out or os.path.join(sb.REPO, "out", "calibrate", a.name)
     return a
 
@@ -142,7 +151,8 @@ def material_vars(a, p):
     --start file's other lines."""
     v = {"Ec": p["Ec"], "Eb": p["Ec"], "kappa": p["kappa"], "kappab": p["kappa"],
          "sigma": p["sigma"], "sigsd": sig4(0.1 * p["sigma"]),
-         "tau": sig4(a.varpi * p["sigma"]), "tausd": sig4(0.1 * a.varpi * p["sigma"]),
+         "tau": sig4(p.get("varpi", a.varpi) * p["sigma"]),
+         "tausd": sig4(0.1 * p.get("varpi", a.varpi) * p["sigma"]),
          "chi": p["chi"], "mu": sb.TABLE1["mu"], "rho": sb.TABLE1["rho"]}
     v.update(a.passed)
     return v
@@ -152,17 +162,20 @@ def evaluate(study, a, p):
     v = dict(sb.BASELINE_VARS)
     v.update(material_vars(a, p))
     bond = p["sigma"] * (1.0 + p["chi"]) / p["Ec"]
-    sample = sb.Sample(a.scale, a.seed)
+    sample = extra.cylinder(a, p)
     jobs = [sb.Job("ucs", sample, dict(v, maxstrain=max(0.03, 3 * bond)), label="ucs"),
             sb.Job("uts", sample, dict(v, maxstrain=max(0.01, 3 * bond)), label="uts")]
+    jobs += extra.jobs(a, p, v, sample)
     res = study.run(jobs, lambda j, r: "%s=%s" % (j.test, "%.4g MPa" % sb.strength_mpa(r)
                                                   if sb.strength_mpa(r) else "no peak"))
     row = sb.pair_row({}, res[jobs[0].key], res[jobs[1].key])
-    return {"E": row["young_gpa"], "nu": row["poisson"], "ucs": row["ucs_mpa"],
+    measured = {"E": row["young_gpa"], "nu": row["poisson"], "ucs": row["ucs_mpa"],
             "uts": row["uts_mpa"], "ratio": row["ratio"], "peak_strain": row["ucs_peak_strain"],
             "wall_s": row["wall_s"], "cpu_s": row["cpu_s"],
-            "why": {j.test: sb.failure_reason(res[j.key]) for j in jobs
+            "why": {j.label: sb.failure_reason(res[j.key]) for j in jobs
                     if sb.failure_reason(res[j.key])}}
+    extra.measure(a, jobs[2:], res, measured)
+    return measured
 
 
 def distance(targets, m):
@@ -193,6 +206,7 @@ def response(q, value):
 # ratio rises with chi (about 3 per unit of ln chi near chi = 6.67).
 PRIOR = {("E", "Ec"): 1.0, ("E", "kappa"): -0.2, ("nu", "kappa"): 0.35,
          ("uts", "sigma"): 1.0, ("uts", "chi"): 0.3, ("ratio", "chi"): 3.0}
+PRIOR.update(extra.PRIOR)
 
 
 def solve(m, rhs):
@@ -307,6 +321,7 @@ def write_outputs(a, history, status, t0):
         lines.append("variable %-6s index %s" % (k, repr(p[k])))
     for k in sorted(a.passed):
         lines.append("variable %-6s index %s" % (k, a.passed[k]))
+    lines += extra.material_lines(a, best["params"])
     with open(os.path.join(a.out, "material.in"), "w") as f:
         f.write("\n".join(lines) + "\n")
     doc = {"status": status, "targets": a.targets, "tol": a.tol, "budget": a.budget,
@@ -315,6 +330,7 @@ def write_outputs(a, history, status, t0):
            "test_wall_s": sum(h["measured"]["wall_s"] for h in history),
            "test_cpu_s": sum(h["measured"]["cpu_s"] for h in history),
            "load_average": os.getloadavg()[0]}
+    doc.update(extra.doc_fields(a))
     sb.write_json_atomic(os.path.join(a.out, "calibration.json"), doc)
     with open(os.path.join(a.out, "REPORT.md"), "w") as f:
         f.write(report(a, history, status, best, doc))
@@ -334,6 +350,8 @@ def material_headline(a, history, status, best):
 
 def report(a, history, status, best, doc):
     qs = [q for q in ("E", "nu", "ucs", "uts", "ratio") if q in a.targets or q == "ucs"]
+    qs += extra.quantities(a)
+    added = extra.param_headers(a)
     out = ["# Calibration `%s`" % a.name, "",
            "Status: **%s**. %d runs (budget %d), tolerance %.1f %%, ϖ = %g, %s scale, genesis "
            "seed %d; the tests took %s of CPU time in all (%s of wall time, two side by side; "
@@ -344,18 +362,19 @@ def report(a, history, status, best, doc):
            "Targets: " + ", ".join("%s = %g" % kv for kv in sorted(a.targets.items())) +
            (" (UCS %.4g MPa)" % (a.targets["ratio"] * a.targets["uts"])
             if "ratio" in a.targets and "uts" in a.targets else ""), "",
-           "| run | E_c = Ē_c (GPa) | κ = κ̄ | σ̄c (MPa) | χ | " +
+           "| run | E_c = Ē_c (GPa) | κ = κ̄ | σ̄c (MPa) | χ | " + "".join(h + " | " for h in added) +
            " | ".join(qs) + " | peak strain | worst error |",
-           "|---|---|---|---|---|" + "---|" * len(qs) + "---|---|"]
+           "|---|---|---|---|---|" + "---|" * (len(added) + len(qs)) + "---|---|"]
     for h in history:
         p, m = h["params"], h["measured"]
         cells = ["%d" % h["run"], "%.4g" % (p["Ec"] / 1e9), "%.4g" % p["kappa"],
-                 "%.4g" % (p["sigma"] / 1e6), "%.4g" % p["chi"]]
+                 "%.4g" % (p["sigma"] / 1e6), "%.4g" % p["chi"]] + extra.param_cells(a, p)
         cells += ["%.4g" % m[q] if m.get(q) is not None else "–" for q in qs]
         cells += ["%.3g %%" % (100 * m["peak_strain"]) if m.get("peak_strain") else "–",
                   "%.2f %%" % (100 * h["worst"]) if h["worst"] is not None else "–"]
         out.append("| " + " | ".join(cells) + " |")
     out += ["", "Best: run %d; its parameters are in `material.in`." % best["run"]]
+    out += extra.report_lines(a, best)
     if a.peak_strain:
         ps = best["measured"].get("peak_strain")
         out.append("UCS peak strain %s against the requested %.3g %% (reported, not adjusted: "
@@ -380,7 +399,8 @@ def main(argv):
                          cache_dir=os.path.join(sb.REPO, "out", "samples"))
     except sb.StudyError as e:
         sb.fail(PROG, str(e))
-    t0, history, params, status = time.time(), [], start_params(a), "budget exhausted"
+    t0, history, status = time.time(), [], "budget exhausted"
+    params = extra.start_params(a, start_params(a))
     for run in range(1, a.budget + 1):
         measured = evaluate(study, a, params)
         err = distance(a.targets, measured)
@@ -392,11 +412,11 @@ def main(argv):
         if worst is not None and worst <= a.tol:
             status = "converged"
             break
-        why = unreachable(a, history)
+        why = extra.unreachable(a, history) or unreachable(a, history)
         if why:
             status = "unreachable: " + why
             break
-        if any(measured.get(q) is None for q in ("E", "uts", "ratio")):
+        if any(measured.get(q) is None for q in ["E", "uts", "ratio"] + extra.quantities(a)):
             status = "stopped at run %d: %s (%s)" % (
                 run, "; ".join("%s: %s" % kv for kv in sorted(measured["why"].items())),
                 os.path.join(a.out, "runs"))
@@ -411,10 +431,11 @@ def progress(a, run, p, m, err, t0):
     elapsed = time.time() - t0
     eta = elapsed / run * (a.budget - run)
     res = " ".join("%s=%s" % (k, "%.4g" % m[k] if m.get(k) is not None else "–")
-                   for k in ("E", "nu", "ucs", "uts", "ratio"))
+                   for k in ["E", "nu", "ucs", "uts", "ratio"] + extra.quantities(a))
     dist = " ".join("%s%+.1f%%" % (k, 100 * v) for k, v in sorted(err.items()) if v is not None)
-    print("[run %d/%d] Ec=%.4g GPa kappa=%.4g sigma=%.4g MPa chi=%.4g -> %s | error %s "
+    print("[run %d/%d] Ec=%.4g GPa kappa=%.4g sigma=%.4g MPa chi=%.4g%s -> %s | error %s "
           "(elapsed %s, eta at most %s)" % (run, a.budget, p["Ec"] / 1e9, p["kappa"],
-                                            p["sigma"] / 1e6, p["chi"], res, dist,
+                                            p["sigma"] / 1e6, p["chi"], extra.progress_text(p),
+                                            res, dist,
                                             sb.fmt_hms(elapsed), sb.fmt_hms(eta)), flush=True)
 

@@ -1,0 +1,335 @@
+"""Optional targets of `softbond calibrate`: the mode-I toughness K_IC and the Mohr-Coulomb
+friction angle phi (doc: examples/calibrate/README.md, "Toughness and friction angle").
+
+  --kic K [Pa m^0.5] [--kic-test scb|beam] [--kic-size M]
+      adds a notched test (examples/lab/in.scb or in.beam, notch 0.5 R or 0.5 W, as the
+      toughness study) to every run and the particle size to the fitted parameters.  At a
+      fixed UTS, LEFM gives K_IC ~ sigma_t sqrt(l) with l ~ the grain size, so K_IC moves with
+      the radius factor f (rmin = f 0.8 mm, rmax = f 1.328 mm, the make-sample defaults; every
+      specimen of the run is made again when f changes): prior d ln K_IC / d ln f = 0.5.
+  --phi DEG [--phi-confining LIST]
+      adds triaxial tests (examples/lab/in.triaxial) at the confining stresses of LIST [MPa;
+      0 is the UCS test itself] to every run and the shear-to-normal bond strength ratio
+      varpi = tau_c / sigma_c to the fitted parameters (--varpi becomes its start value): a
+      lower varpi lets bonds fail in shear and lowers phi.  phi is the slope of the
+      Mohr-Coulomb line through the UCS and triaxial peaks (post/softbond/envelope_fit.py).
+
+The priors below are measured sensitivities (the README gives the runs); Broyden's update
+corrects them after every run, as for the four base parameters.
+"""
+
+import argparse
+import math
+from typing import Dict, List, Optional
+
+from softbond import engine as sb
+
+# The notched specimens' sizes [m] of the toughness study (post/softbond/toughness.py SIZES),
+# its small size the default of --kic-size: SCB disc diameter, beam height.
+KIC_SIZES = {"quick": {"scb": 0.036, "beam": 0.010}, "tiny": {"scb": 0.024, "beam": 0.008}}
+
+KIC_TESTS = ("scb", "beam")
+RADIUS_DEFAULT_M = (0.8e-3, 1.328e-3)   # make-sample's rmin, rmax [m]
+# The radius factor's accepted range: 0.5 makes 8x the particles (the quick cylinder's 2,597
+# become about 21,000, every run 8x dearer); 1.5 leaves the tiny beam (W = 8 mm) just the
+# 4 largest particles across that make-sample requires (4 x 1.5 x 1.328 mm = 7.97 mm).
+RADIUS_BOUNDS = (0.5, 1.5)
+VARPI_BOUNDS = (1.0, 100.0)
+KIC_RANGE = (1e4, 1e8)                   # [Pa m^0.5]
+PHI_RANGE = (0.0, 90.0)                  # [deg], both open
+CONFINING_RANGE_MPA = (0.0, 200.0)
+DEFAULT_CONFINING_MPA = "0,10,20"
+# A prediction this far beyond a bound (in the factor) stops the calibration at once; nearer
+# ones are tried at the bound first (the prior may be off by that much).
+BEYOND_BOUND = 1.25
+
+# (parameter, the quantity it governs, its diagonal prior, bounds), as calibrate.PARAMS.
+PARAMS = (("radius", "kic", 0.5, RADIUS_BOUNDS),
+          ("varpi", "phi", 0.047, VARPI_BOUNDS))
+# Prior Jacobian entries d ln(quantity) / d ln(parameter) (calibrate.PRIOR).  K_IC: the LEFM
+# exponent 0.5 in the radius, proportional to the bond strength (as every strength) and
+# rising with chi as the UTS does.  phi: measured on the tiny cylinder (README).
+PRIOR = {("kic", "radius"): 0.5, ("kic", "sigma"): 1.0, ("kic", "chi"): 0.3,
+         ("phi", "varpi"): 0.047}
+
+
+def add_options(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group(
+        "toughness and friction-angle targets",
+        "--kic moves the particle radius factor f (K_IC ~ UTS sqrt(grain size), prior "
+        "d ln K_IC / d ln f = 0.5, f in [%g, %g]); --phi moves varpi = tau_c/sigma_c "
+        "(lower varpi, more shear bond failure, lower phi; varpi in [%g, %g]); the friction "
+        "coefficient mu (scene variable) is kept." % (RADIUS_BOUNDS + VARPI_BOUNDS))
+    g.add_argument("--kic", type=float, help="target mode-I toughness K_IC [Pa m^0.5]")
+    g.add_argument("--kic-test", default="scb", help="scb | beam: the notched test (scb)")
+    g.add_argument("--kic-size", type=float,
+                   help="SCB disc diameter or beam height [m] (the toughness study's small "
+                        "size: 0.036 / 0.010; tiny scale 0.024 / 0.008)")
+    g.add_argument("--phi", type=float, help="target Mohr-Coulomb friction angle [deg]")
+    g.add_argument("--phi-confining", default=DEFAULT_CONFINING_MPA,
+                   help="confining stresses of the phi fit [MPa], 0 = the UCS test (0,10,20)")
+
+
+def check(prog: str, a: argparse.Namespace) -> None:
+    """Validates the new options and adds their targets (K_IC in MPa m^0.5, phi in deg)."""
+    if a.kic_test not in KIC_TESTS:
+        sb.fail(prog, "--kic-test %s is not accepted; accepted: %s" % (a.kic_test, " | ".join(KIC_TESTS)))
+    if a.kic is not None:
+        if not KIC_RANGE[0] <= a.kic <= KIC_RANGE[1]:
+            sb.fail(prog, "--kic %g is outside the accepted range [%g, %g] Pa m^0.5" % ((a.kic,) + KIC_RANGE))
+        a.targets["kic"] = a.kic / 1e6
+    if a.phi is not None:
+        if not PHI_RANGE[0] < a.phi < PHI_RANGE[1]:
+            sb.fail(prog, "--phi %g is outside the accepted range (0, 90) deg" % a.phi)
+        a.targets["phi"] = a.phi
+        if not VARPI_BOUNDS[0] <= a.varpi <= VARPI_BOUNDS[1]:
+            sb.fail(prog, "--varpi %g (the start of the --phi fit) is outside the accepted "
+                    "range [%g, %g]" % ((a.varpi,) + VARPI_BOUNDS))
+    a.confining_mpa = confining_list(prog, a.phi_confining)
+    default = KIC_SIZES["tiny" if a.scale == "tiny" else "quick"][a.kic_test]
+    a.kic_size = a.kic_size if a.kic_size is not None else default
+    smallest = 4.0 * RADIUS_DEFAULT_M[1] * RADIUS_BOUNDS[1]
+    if not smallest <= a.kic_size <= 0.5:
+        sb.fail(prog, "--kic-size %g is outside the accepted range [%.4g, 0.5] m (4 of the "
+                "largest particles at the radius factor %g)" % (a.kic_size, smallest, RADIUS_BOUNDS[1]))
+
+
+def confining_list(prog: str, text: str) -> List[float]:
+    try:
+        values = [float(w) for w in text.split(",")]
+    except ValueError:
+        sb.fail(prog, "--phi-confining %s: expected comma-separated numbers [MPa]" % text)
+    bad = [v for v in values if not CONFINING_RANGE_MPA[0] <= v <= CONFINING_RANGE_MPA[1]]
+    if bad:
+        sb.fail(prog, "--phi-confining %s: %g is outside the accepted range [%g, %g] MPa"
+                % ((text, bad[0]) + CONFINING_RANGE_MPA))
+    if not [v for v in values if v > 0.0]:
+        sb.fail(prog, "--phi-confining %s: needs a confining stress above 0 MPa (0 is the "
+                "UCS test; the line needs a second point)" % text)
+    return sorted(set(v for v in values if v > 0.0))
+
+
+def quantities(a: argparse.Namespace) -> List[str]:
+    """The added targets, in report order."""
+    return [q for q in ("kic", "phi") if q in a.targets]
+
+
+def start_params(a: argparse.Namespace, p: Dict[str, float]) -> Dict[str, float]:
+    """The base start parameters with the added ones (only for targets given)."""
+    p = dict(p)
+    if "kic" in a.targets:
+        p["radius"] = 1.0
+    if "phi" in a.targets:
+        p["varpi"] = a.varpi
+    return p
+
+
+def radius_options(p: Dict[str, float]) -> Dict[str, float]:
+    """make-sample options of the radius factor: none at 1 (the default samples)."""
+    f = p.get("radius", 1.0)
+    if f == 1.0:
+        return {}
+    return {"rmin": float("%.4g" % (f * RADIUS_DEFAULT_M[0])),
+            "rmax": float("%.4g" % (f * RADIUS_DEFAULT_M[1]))}
+
+
+def cylinder(a: argparse.Namespace, p: Dict[str, float]) -> sb.Sample:
+    return sb.Sample(a.scale, a.seed, **radius_options(p))
+
+
+def notched_sample(a: argparse.Namespace, p: Dict[str, float]) -> sb.Sample:
+    """The SCB half disc (diameter --kic-size) or the beam (height --kic-size, 5 x long),
+    as in the toughness study."""
+    size = a.kic_size
+    if a.kic_test == "scb":
+        return sb.Sample("quick", a.seed, shape="disc", diameter=size, **radius_options(p))
+    return sb.Sample("quick", a.seed, shape="prism", width=5 * size, depth=size, height=size,
+                     **radius_options(p))
+
+
+def jobs(a: argparse.Namespace, p: Dict[str, float], v: Dict, cyl: sb.Sample) -> List[sb.Job]:
+    """The added tests of one run (none without --kic and --phi)."""
+    from softbond.envelope import max_strain
+    out = []
+    if "kic" in a.targets:
+        out.append(sb.Job(a.kic_test, notched_sample(a, p), dict(v, notchratio=0.5),
+                          label=a.kic_test))
+    if "phi" in a.targets:
+        for s3 in a.confining_mpa:
+            tv = dict(v, confining=s3 * 1e6, maxstrain=max_strain(v, "triaxial", s3))
+            out.append(sb.Job("triaxial", cyl, tv, label="triaxial %g MPa" % s3))
+    return out
+
+
+def measure(a: argparse.Namespace, extra: List[sb.Job], res: Dict, measured: Dict) -> None:
+    """Adds K_IC [MPa m^0.5], the notched specimen's particle count, phi [deg] and the added
+    tests' times to a run's measurements."""
+    for j in extra:
+        measured["wall_s"] += res[j.key].get("wall_s", 0.0)
+        measured["cpu_s"] += res[j.key].get("cpu_s", 0.0)
+    notched = [j for j in extra if j.test in KIC_TESTS]
+    if notched:
+        r = res[notched[0].key]
+        ok = sb.reached_post_peak(r)
+        measured["kic"] = r.get("summary", {}).get("kic_mpa_sqrt_m") if ok else None
+        measured["kic_particles"] = r.get("test_json", {}).get("n_particles")
+    if "phi" in a.targets:
+        measured["phi"] = friction_angle(measured.get("ucs"), measured.get("uts"),
+                                         [res[j.key] for j in extra if j.test == "triaxial"])
+
+
+def friction_angle(ucs_mpa: Optional[float], uts_mpa: Optional[float],
+                   triaxial: List[Dict]) -> Optional[float]:
+    """phi [deg] of the Mohr-Coulomb line through the UCS and the triaxial peaks, or None
+    when a test has no peak or the slope gives no friction."""
+    from softbond import envelope_fit as env   # numpy: only for a --phi calibration
+    if ucs_mpa is None or any(sb.strength_mpa(r) is None for r in triaxial):
+        return None
+    points = [env.Point(0.0, ucs_mpa * 1e6, "ucs")]
+    points += [env.Point(r["summary"]["sigma3_mpa"] * 1e6, r["summary"]["sigma1_peak_mpa"] * 1e6,
+                         "triaxial") for r in triaxial]
+    if uts_mpa:
+        points.append(env.Point(-uts_mpa * 1e6, 0.0, "uts"))
+    try:
+        return env.fit_mohr_coulomb_cutoff(points, uts_mpa * 1e6 if uts_mpa else None)["phi_deg"]
+    except ValueError:
+        return None
+
+
+# ----------------------------------------------------------------------------
+# Reachability
+# ----------------------------------------------------------------------------
+
+def predicted_params(a: argparse.Namespace, history: List[Dict]) -> Dict[str, float]:
+    """The parameters the full (unclipped, unbounded) Newton step of the last run asks for."""
+    from softbond import calibrate as cal
+    act = cal.active(a, history)
+    last = history[-1]
+    rhs = [cal.response(q, a.targets[q]) - cal.response(q, last["measured"][q]) for _, q, _ in act]
+    try:
+        steps = cal.solve(cal.jacobian(act, history), rhs)
+    except ZeroDivisionError:
+        return {}
+    return {n: last["params"][n] * math.exp(s) for (n, _, _), s in zip(act, steps)}
+
+
+def out_of_reach(value: float, bounds, at_bound: bool) -> bool:
+    """Far beyond a bound, or beyond it with the parameter already there."""
+    lo, hi = bounds
+    if value < lo / BEYOND_BOUND or value > hi * BEYOND_BOUND:
+        return True
+    return at_bound and not lo <= value <= hi
+
+
+def unreachable(a: argparse.Namespace, history: List[Dict]) -> Optional[str]:
+    """A message naming an added target the model cannot reach, or None."""
+    last = history[-1]
+    if not any(q in a.targets and last["measured"].get(q) is not None for q in ("kic", "phi")):
+        return None
+    predicted = predicted_params(a, history)
+    for name, q, _, bounds in PARAMS:
+        if name not in predicted or abs(last["error"].get(q) or 0.0) <= a.tol:
+            continue
+        if out_of_reach(predicted[name], bounds, last["params"][name] in bounds):
+            seen = [h["measured"][q] for h in history if h["measured"].get(q) is not None]
+            return (kic_message if q == "kic" else phi_message)(a, history, predicted[name], seen)
+    return None
+
+
+def kic_message(a, history, factor, seen) -> str:
+    last = history[-1]
+    f_now = last["params"]["radius"]
+    n_now = last["measured"].get("kic_particles")
+    opts = radius_options({"radius": factor})
+    count = ("the %s specimen would take about %s particles (%s at the factor %g)"
+             % (a.kic_test, "{:,}".format(int(round(n_now * (f_now / factor) ** 3))),
+                "{:,}".format(n_now), f_now)) if n_now else "particle count not measured"
+    return ("target kic = %g MPa m^0.5 cannot be reached: at the UTS and UCS targets it needs "
+            "particles %.3g x the default radius (rmin %.3g mm, rmax %.3g mm), outside the "
+            "accepted radius factor [%g, %g]; %s; measured K_IC ranges %.4g - %.4g MPa m^0.5 "
+            "over the runs so far (radius factor %g - %g)"
+            % (a.targets["kic"], factor, 1e3 * opts.get("rmin", RADIUS_DEFAULT_M[0]),
+               1e3 * opts.get("rmax", RADIUS_DEFAULT_M[1]), RADIUS_BOUNDS[0], RADIUS_BOUNDS[1],
+               count, min(seen), max(seen), min(h["params"]["radius"] for h in history),
+               max(h["params"]["radius"] for h in history)))
+
+
+def phi_message(a, history, varpi, seen) -> str:
+    return ("target phi = %g deg cannot be reached: it needs varpi = tau_c/sigma_c = %.3g, "
+            "outside the accepted [%g, %g]; measured phi ranges %.4g - %.4g deg over the runs "
+            "so far (varpi %g - %g)"
+            % (a.targets["phi"], varpi, VARPI_BOUNDS[0], VARPI_BOUNDS[1], min(seen), max(seen),
+               min(h["params"]["varpi"] for h in history),
+               max(h["params"]["varpi"] for h in history)))
+
+
+# ----------------------------------------------------------------------------
+# Outputs
+# ----------------------------------------------------------------------------
+
+def progress_text(p: Dict[str, float]) -> str:
+    """The added parameters for the progress line ('' without them)."""
+    out = ""
+    if "radius" in p:
+        out += " radius x%.4g" % p["radius"]
+    if "varpi" in p:
+        out += " varpi=%.4g" % p["varpi"]
+    return out
+
+
+def param_headers(a: argparse.Namespace) -> List[str]:
+    return (["radius factor f"] if "kic" in a.targets else []) + (
+        ["ϖ = τ̄c/σ̄c"] if "phi" in a.targets else [])
+
+
+def param_cells(a: argparse.Namespace, p: Dict[str, float]) -> List[str]:
+    return (["%.4g" % p["radius"]] if "kic" in a.targets else []) + (
+        ["%.4g" % p["varpi"]] if "phi" in a.targets else [])
+
+
+def specimen_text(a: argparse.Namespace) -> str:
+    if a.kic_test == "scb":
+        return "SCB half disc D = %g mm, B = D/2, notch 0.5 R" % (1e3 * a.kic_size)
+    return "beam W = B = %g mm, S = 4 W, notch 0.5 W" % (1e3 * a.kic_size)
+
+
+def report_lines(a: argparse.Namespace, best: Dict) -> List[str]:
+    """The REPORT.md paragraph of the added targets (none without them)."""
+    out = []
+    if "kic" in a.targets:
+        opts = radius_options(best["params"])
+        out.append("K_IC (MPa m^0.5) from the %s (examples/lab/in.%s), fitted with the particle "
+                   "radius factor f (prior d ln K_IC / d ln f = %g): the best run's specimens "
+                   "are made with rmin %.4g mm, rmax %.4g mm; the notched specimen has %s "
+                   "particles." % (specimen_text(a), a.kic_test, PRIOR[("kic", "radius")],
+                                   1e3 * opts.get("rmin", RADIUS_DEFAULT_M[0]),
+                                   1e3 * opts.get("rmax", RADIUS_DEFAULT_M[1]),
+                                   best["measured"].get("kic_particles", "–")))
+    if "phi" in a.targets:
+        out.append("φ (deg): the Mohr-Coulomb line through the UCS and the triaxial peaks at "
+                   "σ3 = %s MPa, fitted with ϖ = τ̄c/σ̄c (prior d ln φ / d ln ϖ = %g); μ = %s "
+                   "is kept." % (", ".join("%g" % s for s in a.confining_mpa),
+                                 PRIOR[("phi", "varpi")], a.passed.get("mu", sb.TABLE1["mu"])))
+    return [""] + out if out else []
+
+
+def material_lines(a: argparse.Namespace, p: Dict[str, float]) -> List[str]:
+    """Comment lines of material.in for the radius factor (none at the default radii)."""
+    if "kic" not in a.targets:
+        return []
+    opts = radius_options(p)
+    if not opts:
+        return ["# genesis: the default radii (rmin 0.8 mm, rmax 1.328 mm)"]
+    return ["# genesis: make the samples with --rmin %r --rmax %r (radius factor %g): K_IC "
+            "was calibrated at this particle size" % (opts["rmin"], opts["rmax"], p["radius"])]
+
+
+def doc_fields(a: argparse.Namespace) -> Dict:
+    """calibration.json fields of the added targets (none without them)."""
+    out = {}
+    if "kic" in a.targets:
+        out.update(kic_test=a.kic_test, kic_size_m=a.kic_size, radius_default_m=RADIUS_DEFAULT_M,
+                   radius_bounds=RADIUS_BOUNDS)
+    if "phi" in a.targets:
+        out.update(phi_confining_mpa=a.confining_mpa, varpi_bounds=VARPI_BOUNDS)
+    return out

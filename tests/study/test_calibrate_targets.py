@@ -1,0 +1,145 @@
+"""softbond calibrate's optional targets --kic and --phi (post/softbond/calibrate_targets.py).
+
+- Bad arguments stop before any run, naming the option, the value and the accepted range.
+- The update on synthetic responses with known exponents (no LIGGGHTS): every quantity a
+  power law of the parameters (the ratio linear in ln chi).  With the exponents of the priors
+  (K_IC = c sigma chi^0.3 f^0.5, phi = c varpi^0.047) the first Newton step is exact, so the
+  second run meets every target; with K_IC = c f^0.8 (the prior's 0.5 off by 60 %) Broyden's
+  update corrects the slope and the targets are met at run 3.  A K_IC that needs particles
+  20x smaller than the default stops at run 1 naming the target, the radius range and the
+  particle count it would take.
+- Without --kic and --phi the update is the four-parameter one (same parameters, same jobs).
+- A tiny end-to-end run with --kic and --budget 1 writes K_IC into calibration.json, the
+  report and material.in.
+"""
+
+import argparse
+import json
+import math
+import os
+import unittest
+
+from study_helpers import run_driver, temp_dir
+
+from softbond import calibrate as cal
+from softbond import calibrate_targets as extra
+
+DRIVER = "bin/softbond"
+BASE = ["--E", "17.27e9", "--nu", "0.30", "--ucs", "87.16e6", "--uts", "6.90e6"]
+
+
+def synthetic(p, kic_exponent=0.5, particles=1000):
+    """Measurements of a model whose responses are exact power laws of the parameters."""
+    e = 15.0 * (p["Ec"] / 20e9) * (p["kappa"] / 4.0) ** -0.2
+    uts = 7.0 * (p["sigma"] / 15e6) * (p["chi"] / 6.67) ** 0.3
+    m = {"E": e, "nu": 0.3 * (p["kappa"] / 4.0) ** 0.35, "uts": uts,
+         "ratio": 12.0 + 3.0 * math.log(p["chi"] / 6.67), "peak_strain": 0.006,
+         "wall_s": 0.0, "cpu_s": 0.0, "why": {}}
+    m["ucs"] = m["ratio"] * uts
+    if "radius" in p:
+        m["kic"] = 1.0 * (p["sigma"] / 15e6) * (p["chi"] / 6.67) ** 0.3 * p["radius"] ** kic_exponent
+        m["kic_particles"] = particles
+    if "varpi" in p:
+        m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.047
+    return m
+
+
+def calibrate_synthetic(argv, model, budget=12):
+    """The loop of calibrate.main on a synthetic model: (status, runs)."""
+    a = cal.parse_args(argv)
+    params, history = extra.start_params(a, cal.start_params(a)), []
+    for run in range(1, budget + 1):
+        m = model(params)
+        err = cal.distance(a.targets, m)
+        worst = max(abs(v) for v in err.values())
+        history.append({"run": run, "params": dict(params), "measured": m, "error": err,
+                        "worst": worst})
+        if worst <= a.tol:
+            return "converged", history
+        why = extra.unreachable(a, history) or cal.unreachable(a, history)
+        if why:
+            return "unreachable: " + why, history
+        params = cal.next_params(a, history)
+    return "budget exhausted", history
+
+
+class BadArgumentsAreRejected(unittest.TestCase):
+    def test_each_bad_option_is_named_with_its_value(self):
+        for args, words in ((["--kic=-1e6"], "--kic -1e+06 is outside the accepted range"),
+                            (["--phi", "0"], "--phi 0 is outside the accepted range (0, 90)"),
+                            (["--phi", "95"], "--phi 95 is outside the accepted range (0, 90)"),
+                            (["--kic", "1e6", "--kic-test", "brazil"],
+                             "--kic-test brazil is not accepted; accepted: scb | beam"),
+                            (["--phi", "30", "--phi-confining", "0"], "--phi-confining 0: needs"),
+                            (["--phi", "30", "--phi-confining", "10,x"], "--phi-confining 10,x"),
+                            (["--kic", "1e6", "--kic-size", "0.001"], "--kic-size 0.001 is outside")):
+            rc, text = run_driver(DRIVER, ["calibrate"] + BASE + args, timeout=60)
+            self.assertEqual(rc, 2, text)
+            self.assertIn("softbond calibrate: error: " + words, text)
+
+
+class UpdateOnSyntheticResponses(unittest.TestCase):
+    # The parameters are rounded to 4 significant digits after every step (calibrate.sig4), so
+    # an exact step still leaves relative errors up to about 1e-3; the tolerance is above that.
+    EXACT = ["--tol", "0.002"]
+
+    def test_kic_with_the_prior_exponent_is_met_by_the_first_step(self):
+        status, runs = calibrate_synthetic(BASE + ["--kic", "1.1e6"] + self.EXACT, synthetic)
+        self.assertEqual((status, len(runs)), ("converged", 2))
+        # K = sqrt(f) UTS / 7 MPa (K and UTS both proportional to sigma chi^0.3): at the UTS
+        # target f = (1.1 / (6.9 / 7))^2
+        want = (1.1 / (6.9 / 7.0)) ** 2
+        self.assertAlmostEqual(runs[-1]["params"]["radius"] / want, 1.0, delta=2e-3)
+
+    def test_phi_with_the_prior_exponent_is_met_by_the_first_step(self):
+        status, runs = calibrate_synthetic(BASE + ["--phi", "29"] + self.EXACT, synthetic)
+        self.assertEqual((status, len(runs)), ("converged", 2))
+        want = 21.33 * (29.0 / 30.0) ** (1 / 0.047)
+        self.assertAlmostEqual(runs[-1]["params"]["varpi"] / want, 1.0, delta=2e-3)
+
+    def test_a_wrong_prior_exponent_is_corrected_by_broyden(self):
+        status, runs = calibrate_synthetic(BASE + ["--kic", "1.1e6"],
+                                           lambda p: synthetic(p, kic_exponent=0.8))
+        self.assertEqual((status, len(runs)), ("converged", 3))
+
+    def test_kic_needing_far_smaller_particles_stops_with_the_count(self):
+        # K = sqrt(f) MPa m^0.5 at the start: 0.2 at the UTS target needs f = (0.2 / (6.9/7))^2
+        # = 0.041, below 0.5 / 1.25
+        status, runs = calibrate_synthetic(BASE + ["--kic", "0.2e6"], synthetic)
+        self.assertEqual(len(runs), 1)
+        self.assertIn("target kic = 0.2 MPa m^0.5 cannot be reached", status)
+        self.assertIn("outside the accepted radius factor [0.5, 1.5]", status)
+        factor = (0.2 / (6.9 / 7.0)) ** 2
+        count = "{:,}".format(int(round(1000 / factor ** 3)))
+        self.assertIn("about %s particles" % count, status)
+
+    def test_without_the_new_targets_the_update_is_the_four_parameter_one(self):
+        a = cal.parse_args(BASE)
+        self.assertEqual(sorted(extra.start_params(a, cal.start_params(a))),
+                         ["Ec", "chi", "kappa", "sigma"])
+        self.assertEqual(extra.jobs(a, cal.start_params(a), {}, extra.cylinder(a, {})), [])
+        self.assertEqual(extra.cylinder(a, cal.start_params(a)).spec["options"], {})
+        self.assertEqual([n for n, _, _ in cal.active(a, [{"measured": synthetic(
+            cal.start_params(a))}])], ["Ec", "kappa", "sigma", "chi"])
+
+
+class TinyRunWithKic(unittest.TestCase):
+    def test_one_run_writes_the_kic_columns(self):
+        out = temp_dir("calibrate-kic-")
+        rc, text = run_driver(DRIVER, ["calibrate"] + BASE + [
+            "--kic", "1.5e6", "--scale", "tiny", "--budget", "1", "--out", out])
+        self.assertEqual(rc, 1, text)
+        self.assertIn("budget exhausted", text)
+        doc = json.load(open(os.path.join(out, "calibration.json")))
+        run = doc["runs"][0]
+        self.assertEqual(run["params"]["radius"], 1.0)
+        self.assertGreater(run["measured"]["kic"], 0.0)
+        self.assertEqual((doc["kic_test"], doc["kic_size_m"]), ("scb", 0.024))
+        report = open(os.path.join(out, "REPORT.md")).read()
+        self.assertIn("| radius factor f | E | nu | ucs | uts | ratio | kic |", report)
+        self.assertIn("kic %.4g" % run["measured"]["kic"],
+                      open(os.path.join(out, "material.in")).read())
+
+
+if __name__ == "__main__":
+    unittest.main()

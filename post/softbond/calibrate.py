@@ -17,8 +17,9 @@ model:
 and, with the optional targets (post/softbond/calibrate_targets.py), two more:
   radius factor -> K_IC     (K_IC ~ UTS sqrt(grain size): every specimen's rmin and rmax
                              scale by f; a notched SCB or beam test joins every run)
-  varpi         -> phi      (a lower tau_c/sigma_c fails bonds in shear and lowers the
-                             Mohr-Coulomb phi; triaxial tests join every run; mu is kept)
+  mu or varpi   -> phi      (--phi-by: the contact friction mu raises the Mohr-Coulomb
+                             phi; a lower tau_c/sigma_c fails bonds in shear and lowers
+                             it; triaxial tests join every run)
 Every step is a Newton step in log space (the ratio linearly) with a Jacobian that
 starts from the priors below (PRIOR) and is corrected by Broyden's update after each
 run; each parameter changes by at most a factor of 3 per step.  The run stops when every target is within --tol or after --budget runs.
@@ -155,6 +156,7 @@ def material_vars(a, p):
          "tausd": sig4(0.1 * p.get("varpi", a.varpi) * p["sigma"]),
          "chi": p["chi"], "mu": sb.TABLE1["mu"], "rho": sb.TABLE1["rho"]}
     v.update(a.passed)
+    v.update(extra.scene_vars(p))
     return v
 
 
@@ -228,7 +230,7 @@ def solve(m, rhs):
 def active(a, history):
     m = history[-1]["measured"]
     return [(name, q, bounds) for name, q, _, bounds in PARAMS
-            if q in a.targets and m.get(q) is not None]
+            if q in a.targets and m.get(q) is not None and name in history[-1]["params"]]
 
 
 def jacobian(act, history):
@@ -270,7 +272,7 @@ def unreachable(a, history):
     """A message naming a target the model cannot reach, or None."""
     last = history[-1]
     for name, q, _, (lo, hi) in PARAMS:
-        if q not in a.targets or last["measured"].get(q) is None:
+        if q not in a.targets or last["measured"].get(q) is None or name not in last["params"]:
             continue
         at_bound = last["params"][name] in (lo, hi)
         err = (last["measured"][q] - a.targets[q]) / a.targets[q]

@@ -7,12 +7,14 @@ friction angle phi (doc: examples/calibrate/README.md, "Toughness and friction a
       fixed UTS, LEFM gives K_IC ~ sigma_t sqrt(l) with l ~ the grain size, so K_IC moves with
       the radius factor f (rmin = f 0.8 mm, rmax = f 1.328 mm, the make-sample defaults; every
       specimen of the run is made again when f changes): prior d ln K_IC / d ln f = 0.5.
-  --phi DEG [--phi-confining LIST]
+  --phi DEG [--phi-by mu|varpi] [--phi-confining LIST]
       adds triaxial tests (examples/lab/in.triaxial) at the confining stresses of LIST [MPa;
-      0 is the UCS test itself] to every run and the shear-to-normal bond strength ratio
-      varpi = tau_c / sigma_c to the fitted parameters (--varpi becomes its start value): a
-      lower varpi lets bonds fail in shear and lowers phi.  phi is the slope of the
-      Mohr-Coulomb line through the UCS and triaxial peaks (post/softbond/envelope_fit.py).
+      0 is the UCS test itself; default 0,10,20, tiny scale 0,5,10] to every run and one
+      parameter to the fitted ones: the point-contact friction coefficient mu (--phi-by mu,
+      the default; a higher mu, a higher phi) or the shear-to-normal bond strength ratio
+      varpi = tau_c / sigma_c (--phi-by varpi, --varpi its start value: a lower varpi lets
+      bonds fail in shear and lowers phi, measured below varpi ~ 5 only).  phi is the slope
+      of the Mohr-Coulomb line through the UCS and triaxial peaks (envelope_fit.py).
 
 The priors below are measured sensitivities (the README gives the runs); Broyden's update
 corrects them after every run, as for the four base parameters.
@@ -35,39 +37,52 @@ RADIUS_DEFAULT_M = (0.8e-3, 1.328e-3)   # make-sample's rmin, rmax [m]
 # 4 largest particles across that make-sample requires (4 x 1.5 x 1.328 mm = 7.97 mm).
 RADIUS_BOUNDS = (0.5, 1.5)
 VARPI_BOUNDS = (1.0, 100.0)
+FRICTION_BOUNDS = (0.1, 2.0)             # point-contact friction coefficient mu [-]
 KIC_RANGE = (1e4, 1e8)                   # [Pa m^0.5]
 PHI_RANGE = (0.0, 90.0)                  # [deg], both open
 CONFINING_RANGE_MPA = (0.0, 200.0)
-DEFAULT_CONFINING_MPA = "0,10,20"
+DEFAULT_CONFINING_MPA = {"tiny": "0,5,10", "quick": "0,10,20", "paper": "0,10,20"}
 # A prediction this far beyond a bound (in the factor) stops the calibration at once; nearer
 # ones are tried at the bound first (the prior may be off by that much).
 BEYOND_BOUND = 1.25
 
 # (parameter, the quantity it governs, its diagonal prior, bounds), as calibrate.PARAMS.
+# Only the parameters in a run's parameter set take part (start_params adds the --phi-by one).
 PARAMS = (("radius", "kic", 0.5, RADIUS_BOUNDS),
-          ("varpi", "phi", 0.047, VARPI_BOUNDS))
+          ("friction", "phi", 0.15, FRICTION_BOUNDS),
+          ("varpi", "phi", 0.76, VARPI_BOUNDS))
+PHI_BY = {"mu": "friction", "varpi": "varpi"}
 # Prior Jacobian entries d ln(quantity) / d ln(parameter) (calibrate.PRIOR).  K_IC: the LEFM
 # exponent 0.5 in the radius, proportional to the bond strength (as every strength) and
-# rising with chi as the UTS does.  phi: measured on the tiny cylinder (README).
+# rising with chi as the UTS does.  phi: measured on the tiny cylinder, Table 1, sigma3 = 0
+# and 10 MPa (README): mu 0.5 -> 1 raises phi from 34.6 to 38.3 deg (0.15); varpi 2 -> 5
+# raises it from 18.1 to 36.4 deg (0.76), while above varpi ~ 5 phi hardly moves.
 PRIOR = {("kic", "radius"): 0.5, ("kic", "sigma"): 1.0, ("kic", "chi"): 0.3,
-         ("phi", "varpi"): 0.047}
+         ("phi", "friction"): 0.15, ("phi", "varpi"): 0.76}
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group(
         "toughness and friction-angle targets",
         "--kic moves the particle radius factor f (K_IC ~ UTS sqrt(grain size), prior "
-        "d ln K_IC / d ln f = 0.5, f in [%g, %g]); --phi moves varpi = tau_c/sigma_c "
-        "(lower varpi, more shear bond failure, lower phi; varpi in [%g, %g]); the friction "
-        "coefficient mu (scene variable) is kept." % (RADIUS_BOUNDS + VARPI_BOUNDS))
+        "d ln K_IC / d ln f = 0.5, f in [%g, %g]); --phi moves the contact friction mu "
+        "(--phi-by mu, the default: a higher mu, a higher phi; prior d ln phi / d ln mu = 0.15, "
+        "mu in [%g, %g]) or varpi = tau_c/sigma_c (--phi-by varpi: a lower varpi, more shear "
+        "bond failure, a lower phi; prior 0.76, measured for varpi 2 - 5; above about 5 phi "
+        "hardly moves with varpi; varpi in [%g, %g])."
+        % (RADIUS_BOUNDS + FRICTION_BOUNDS + VARPI_BOUNDS))
     g.add_argument("--kic", type=float, help="target mode-I toughness K_IC [Pa m^0.5]")
     g.add_argument("--kic-test", default="scb", help="scb | beam: the notched test (scb)")
     g.add_argument("--kic-size", type=float,
                    help="SCB disc diameter or beam height [m] (the toughness study's small "
                         "size: 0.036 / 0.010; tiny scale 0.024 / 0.008)")
     g.add_argument("--phi", type=float, help="target Mohr-Coulomb friction angle [deg]")
-    g.add_argument("--phi-confining", default=DEFAULT_CONFINING_MPA,
-                   help="confining stresses of the phi fit [MPa], 0 = the UCS test (0,10,20)")
+    g.add_argument("--phi-by", default="mu",
+                   help="mu | varpi: the parameter fitted to phi (mu; --varpi or the --start "
+                        "file's mu is its start value)")
+    g.add_argument("--phi-confining",
+                   help="confining stresses of the phi fit [MPa], 0 = the UCS test (0,10,20; "
+                        "tiny scale 0,5,10: the tiny cylinder loses particles at 20 MPa)")
 
 
 def check(prog: str, a: argparse.Namespace) -> None:
@@ -82,9 +97,12 @@ def check(prog: str, a: argparse.Namespace) -> None:
         if not PHI_RANGE[0] < a.phi < PHI_RANGE[1]:
             sb.fail(prog, "--phi %g is outside the accepted range (0, 90) deg" % a.phi)
         a.targets["phi"] = a.phi
-        if not VARPI_BOUNDS[0] <= a.varpi <= VARPI_BOUNDS[1]:
+        if a.phi_by not in PHI_BY:
+            sb.fail(prog, "--phi-by %s is not accepted; accepted: mu | varpi" % a.phi_by)
+        if a.phi_by == "varpi" and not VARPI_BOUNDS[0] <= a.varpi <= VARPI_BOUNDS[1]:
             sb.fail(prog, "--varpi %g (the start of the --phi fit) is outside the accepted "
                     "range [%g, %g]" % ((a.varpi,) + VARPI_BOUNDS))
+    a.phi_confining = a.phi_confining or DEFAULT_CONFINING_MPA.get(a.scale, "0,10,20")
     a.confining_mpa = confining_list(prog, a.phi_confining)
     default = KIC_SIZES["tiny" if a.scale == "tiny" else "quick"][a.kic_test]
     a.kic_size = a.kic_size if a.kic_size is not None else default
@@ -119,9 +137,16 @@ def start_params(a: argparse.Namespace, p: Dict[str, float]) -> Dict[str, float]
     p = dict(p)
     if "kic" in a.targets:
         p["radius"] = 1.0
-    if "phi" in a.targets:
+    if "phi" in a.targets and a.phi_by == "varpi":
         p["varpi"] = a.varpi
+    elif "phi" in a.targets:
+        p["friction"] = float(a.passed.pop("mu", sb.TABLE1["mu"]))   # fitted, not passed
     return p
+
+
+def scene_vars(p: Dict[str, float]) -> Dict[str, float]:
+    """Scene variables set by the added parameters: mu by the friction one."""
+    return {"mu": p["friction"]} if "friction" in p else {}
 
 
 def radius_options(p: Dict[str, float]) -> Dict[str, float]:
@@ -254,13 +279,14 @@ def kic_message(a, history, factor, seen) -> str:
                max(h["params"]["radius"] for h in history)))
 
 
-def phi_message(a, history, varpi, seen) -> str:
-    return ("target phi = %g deg cannot be reached: it needs varpi = tau_c/sigma_c = %.3g, "
-            "outside the accepted [%g, %g]; measured phi ranges %.4g - %.4g deg over the runs "
-            "so far (varpi %g - %g)"
-            % (a.targets["phi"], varpi, VARPI_BOUNDS[0], VARPI_BOUNDS[1], min(seen), max(seen),
-               min(h["params"]["varpi"] for h in history),
-               max(h["params"]["varpi"] for h in history)))
+def phi_message(a, history, value, seen) -> str:
+    name = PHI_BY[a.phi_by]
+    lo, hi = [bounds for n, _, _, bounds in PARAMS if n == name][0]
+    what = "mu" if name == "friction" else "varpi = tau_c/sigma_c"
+    return ("target phi = %g deg cannot be reached: it needs %s = %.3g, outside the accepted "
+            "[%g, %g]; measured phi ranges %.4g - %.4g deg over the runs so far (%s %g - %g)"
+            % (a.targets["phi"], what, value, lo, hi, min(seen), max(seen), a.phi_by,
+               min(h["params"][name] for h in history), max(h["params"][name] for h in history)))
 
 
 # ----------------------------------------------------------------------------
@@ -274,17 +300,19 @@ def progress_text(p: Dict[str, float]) -> str:
         out += " radius x%.4g" % p["radius"]
     if "varpi" in p:
         out += " varpi=%.4g" % p["varpi"]
+    if "friction" in p:
+        out += " mu=%.4g" % p["friction"]
     return out
 
 
 def param_headers(a: argparse.Namespace) -> List[str]:
     return (["radius factor f"] if "kic" in a.targets else []) + (
-        ["ϖ = τ̄c/σ̄c"] if "phi" in a.targets else [])
+        [{"mu": "μ", "varpi": "ϖ = τ̄c/σ̄c"}[a.phi_by]] if "phi" in a.targets else [])
 
 
 def param_cells(a: argparse.Namespace, p: Dict[str, float]) -> List[str]:
     return (["%.4g" % p["radius"]] if "kic" in a.targets else []) + (
-        ["%.4g" % p["varpi"]] if "phi" in a.targets else [])
+        ["%.4g" % p[PHI_BY[a.phi_by]]] if "phi" in a.targets else [])
 
 
 def specimen_text(a: argparse.Namespace) -> str:
@@ -306,10 +334,14 @@ def report_lines(a: argparse.Namespace, best: Dict) -> List[str]:
                                    1e3 * opts.get("rmax", RADIUS_DEFAULT_M[1]),
                                    best["measured"].get("kic_particles", "–")))
     if "phi" in a.targets:
+        name = PHI_BY[a.phi_by]
+        kept = ("ϖ = %g is kept" % a.varpi if name == "friction" else
+                "μ = %s is kept" % a.passed.get("mu", sb.TABLE1["mu"]))
         out.append("φ (deg): the Mohr-Coulomb line through the UCS and the triaxial peaks at "
-                   "σ3 = %s MPa, fitted with ϖ = τ̄c/σ̄c (prior d ln φ / d ln ϖ = %g); μ = %s "
-                   "is kept." % (", ".join("%g" % s for s in a.confining_mpa),
-                                 PRIOR[("phi", "varpi")], a.passed.get("mu", sb.TABLE1["mu"])))
+                   "σ3 = %s MPa, fitted with %s (prior d ln φ / d ln %s = %g); %s."
+                   % (", ".join("%g" % s for s in a.confining_mpa),
+                      {"friction": "μ", "varpi": "ϖ = τ̄c/σ̄c"}[name], a.phi_by,
+                      PRIOR[("phi", name)], kept))
     return [""] + out if out else []
 
 
@@ -331,5 +363,6 @@ def doc_fields(a: argparse.Namespace) -> Dict:
         out.update(kic_test=a.kic_test, kic_size_m=a.kic_size, radius_default_m=RADIUS_DEFAULT_M,
                    radius_bounds=RADIUS_BOUNDS)
     if "phi" in a.targets:
-        out.update(phi_confining_mpa=a.confining_mpa, varpi_bounds=VARPI_BOUNDS)
+        out.update(phi_confining_mpa=a.confining_mpa, phi_by=a.phi_by,
+                   phi_bounds=[b for n, _, _, b in PARAMS if n == PHI_BY[a.phi_by]][0])
     return out

@@ -3,7 +3,7 @@
 - Bad arguments stop before any run, naming the option, the value and the accepted range.
 - The update on synthetic responses with known exponents (no LIGGGHTS): every quantity a
   power law of the parameters (the ratio linear in ln chi).  With the exponents of the priors
-  (K_IC = c sigma chi^0.3 f^0.5, phi = c varpi^0.047) the first Newton step is exact, so the
+  (K_IC = c sigma chi^0.3 f^0.5, phi = c mu^0.15 or c varpi^0.76) the first Newton step is exact, so the
   second run meets every target; with K_IC = c f^0.8 (the prior's 0.5 off by 60 %) Broyden's
   update corrects the slope and the targets are met at run 3.  A K_IC that needs particles
   20x smaller than the default stops at run 1 naming the target, the radius range and the
@@ -39,8 +39,10 @@ def synthetic(p, kic_exponent=0.5, particles=1000):
     if "radius" in p:
         m["kic"] = 1.0 * (p["sigma"] / 15e6) * (p["chi"] / 6.67) ** 0.3 * p["radius"] ** kic_exponent
         m["kic_particles"] = particles
+    if "friction" in p:
+        m["phi"] = 30.0 * (p["friction"] / 0.5) ** 0.15
     if "varpi" in p:
-        m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.047
+        m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.76
     return m
 
 
@@ -70,6 +72,8 @@ class BadArgumentsAreRejected(unittest.TestCase):
                             (["--phi", "95"], "--phi 95 is outside the accepted range (0, 90)"),
                             (["--kic", "1e6", "--kic-test", "brazil"],
                              "--kic-test brazil is not accepted; accepted: scb | beam"),
+                            (["--phi", "30", "--phi-by", "kappa"],
+                             "--phi-by kappa is not accepted; accepted: mu | varpi"),
                             (["--phi", "30", "--phi-confining", "0"], "--phi-confining 0: needs"),
                             (["--phi", "30", "--phi-confining", "10,x"], "--phi-confining 10,x"),
                             (["--kic", "1e6", "--kic-size", "0.001"], "--kic-size 0.001 is outside")):
@@ -91,11 +95,19 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
         want = (1.1 / (6.9 / 7.0)) ** 2
         self.assertAlmostEqual(runs[-1]["params"]["radius"] / want, 1.0, delta=2e-3)
 
-    def test_phi_with_the_prior_exponent_is_met_by_the_first_step(self):
+    def test_phi_by_mu_with_the_prior_exponent_is_met_by_the_first_step(self):
         status, runs = calibrate_synthetic(BASE + ["--phi", "29"] + self.EXACT, synthetic)
         self.assertEqual((status, len(runs)), ("converged", 2))
-        want = 21.33 * (29.0 / 30.0) ** (1 / 0.047)
+        want = 0.5 * (29.0 / 30.0) ** (1 / 0.15)
+        self.assertAlmostEqual(runs[-1]["params"]["friction"] / want, 1.0, delta=2e-3)
+
+    def test_phi_by_varpi_with_the_prior_exponent_is_met_by_the_first_step(self):
+        status, runs = calibrate_synthetic(BASE + ["--phi", "29", "--phi-by", "varpi"] +
+                                           self.EXACT, synthetic)
+        self.assertEqual((status, len(runs)), ("converged", 2))
+        want = 21.33 * (29.0 / 30.0) ** (1 / 0.76)
         self.assertAlmostEqual(runs[-1]["params"]["varpi"] / want, 1.0, delta=2e-3)
+        self.assertNotIn("friction", runs[-1]["params"])
 
     def test_a_wrong_prior_exponent_is_corrected_by_broyden(self):
         status, runs = calibrate_synthetic(BASE + ["--kic", "1.1e6"],
@@ -119,8 +131,9 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
                          ["Ec", "chi", "kappa", "sigma"])
         self.assertEqual(extra.jobs(a, cal.start_params(a), {}, extra.cylinder(a, {})), [])
         self.assertEqual(extra.cylinder(a, cal.start_params(a)).spec["options"], {})
-        self.assertEqual([n for n, _, _ in cal.active(a, [{"measured": synthetic(
-            cal.start_params(a))}])], ["Ec", "kappa", "sigma", "chi"])
+        p = cal.start_params(a)
+        self.assertEqual([n for n, _, _ in cal.active(a, [{"params": p, "measured": synthetic(
+            dict(p, radius=1.0, friction=0.5))}])], ["Ec", "kappa", "sigma", "chi"])
 
 
 class TinyRunWithKic(unittest.TestCase):

@@ -6,7 +6,9 @@ friction angle phi (doc: examples/calibrate/README.md, "Toughness and friction a
       toughness study) to every run and the particle size to the fitted parameters.  At a
       fixed UTS, LEFM gives K_IC ~ sigma_t sqrt(l) with l ~ the grain size, so K_IC moves with
       the radius factor f (rmin = f 0.8 mm, rmax = f 1.328 mm, the make-sample defaults; every
-      specimen of the run is made again when f changes): prior d ln K_IC / d ln f = 0.5.
+      specimen of the run is made again when f changes).  Measured on the small SCB, K_IC
+      falls as the particles grow (d ln K_IC / d ln f = -2.1 between f = 0.8 and 1, the prior;
+      LEFM's +0.5 needs ligaments of many grains) and is not monotone: f = 1.25 jams (9.4).
   --phi DEG [--phi-by mu|varpi] [--phi-confining LIST]
       adds triaxial tests (examples/lab/in.triaxial) at the confining stresses of LIST [MPa;
       0 is the UCS test itself; default 0,10,20, tiny scale 0,5,10] to every run and one
@@ -48,24 +50,29 @@ BEYOND_BOUND = 1.25
 
 # (parameter, the quantity it governs, its diagonal prior, bounds), as calibrate.PARAMS.
 # Only the parameters in a run's parameter set take part (start_params adds the --phi-by one).
-PARAMS = (("radius", "kic", 0.5, RADIUS_BOUNDS),
+PARAMS = (("radius", "kic", -2.1, RADIUS_BOUNDS),
           ("friction", "phi", 0.15, FRICTION_BOUNDS),
           ("varpi", "phi", 0.76, VARPI_BOUNDS))
 PHI_BY = {"mu": "friction", "varpi": "varpi"}
-# Prior Jacobian entries d ln(quantity) / d ln(parameter) (calibrate.PRIOR).  K_IC: the LEFM
-# exponent 0.5 in the radius, proportional to the bond strength (as every strength) and
-# rising with chi as the UTS does.  phi: measured on the tiny cylinder, Table 1, sigma3 = 0
+# Prior Jacobian entries d ln(quantity) / d ln(parameter) (calibrate.PRIOR).  K_IC and the
+# UTS in the radius factor: measured on the quick specimens (SCB D = 36 mm, Table 1, seed 1;
+# README): f 0.8 -> 1 lowers K_IC from 1.484 to 0.928 MPa m^0.5 (-2.1, not LEFM's +0.5: the
+# ligament is 2 - 4 particle diameters long) and the UTS from 8.658 to 7.739 MPa (-0.50).
+# K_IC is proportional to the bond strength (as every strength) and rises with chi as the
+# UTS does.  phi: measured on the tiny cylinder, Table 1, sigma3 = 0
 # and 10 MPa (README): mu 0.5 -> 1 raises phi from 34.6 to 38.3 deg (0.15); varpi 2 -> 5
 # raises it from 18.1 to 36.4 deg (0.76), while above varpi ~ 5 phi hardly moves.
-PRIOR = {("kic", "radius"): 0.5, ("kic", "sigma"): 1.0, ("kic", "chi"): 0.3,
+PRIOR = {("kic", "radius"): -2.1, ("uts", "radius"): -0.5, ("kic", "sigma"): 1.0,
+         ("kic", "chi"): 0.3,
          ("phi", "friction"): 0.15, ("phi", "varpi"): 0.76}
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group(
         "toughness and friction-angle targets",
-        "--kic moves the particle radius factor f (K_IC ~ UTS sqrt(grain size), prior "
-        "d ln K_IC / d ln f = 0.5, f in [%g, %g]); --phi moves the contact friction mu "
+        "--kic moves the particle radius factor f (LEFM: K_IC ~ UTS sqrt(grain size); "
+        "measured on the small SCB: d ln K_IC / d ln f = -2.1 between f = 0.8 and 1, the "
+        "prior, finer particles tougher; f in [%g, %g]); --phi moves the contact friction mu "
         "(--phi-by mu, the default: a higher mu, a higher phi; prior d ln phi / d ln mu = 0.15, "
         "mu in [%g, %g]) or varpi = tau_c/sigma_c (--phi-by varpi: a lower varpi, more shear "
         "bond failure, a lower phi; prior 0.76, measured for varpi 2 - 5; above about 5 phi "
@@ -145,8 +152,14 @@ def start_params(a: argparse.Namespace, p: Dict[str, float]) -> Dict[str, float]
 
 
 def scene_vars(p: Dict[str, float]) -> Dict[str, float]:
-    """Scene variables set by the added parameters: mu by the friction one."""
-    return {"mu": p["friction"]} if "friction" in p else {}
+    """Scene variables set by the added parameters: mu by the friction one; with the radius
+    factor every test stops past its peak only after a bond broke (mincracks 1): the quick
+    cylinder refined to f = 0.8 (5,067 spheres) otherwise stops on a false peak of 0.22 MPa
+    at 0.006 % strain, before any bond broke."""
+    out = {"mu": p["friction"]} if "friction" in p else {}
+    if "radius" in p:
+        out["mincracks"] = 1
+    return out
 
 
 def radius_options(p: Dict[str, float]) -> Dict[str, float]:

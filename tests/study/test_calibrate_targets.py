@@ -3,11 +3,12 @@
 - Bad arguments stop before any run, naming the option, the value and the accepted range.
 - The update on synthetic responses with known exponents (no LIGGGHTS): every quantity a
   power law of the parameters (the ratio linear in ln chi).  With the exponents of the priors
-  (K_IC = c sigma chi^0.3 f^0.5, phi = c mu^0.15 or c varpi^0.76) the first Newton step is exact, so the
-  second run meets every target; with K_IC = c f^0.8 (the prior's 0.5 off by 60 %) Broyden's
-  update corrects the slope and the targets are met at run 3.  A K_IC that needs particles
-  20x smaller than the default stops at run 1 naming the target, the radius range and the
-  particle count it would take.
+  (K_IC = c sigma chi^0.3 f^-2.1 and UTS ~ f^-0.5, the measured ones; phi = c mu^0.15 or
+  c varpi^0.76) the first Newton step is exact, so the second run meets every target.  With
+  LEFM's K_IC = c sigma chi^0.3 f^0.5, of the opposite sign to the prior, the first step goes
+  the wrong way and Broyden's update turns it: the targets are met at run 4.  A K_IC that needs
+  particles far smaller (or larger) than the radius range allows stops at run 1 naming the
+  target, the radius range and the particle count it would take.
 - Without --kic and --phi the update is the four-parameter one (same parameters, same jobs).
 - A tiny end-to-end run with --kic and --budget 1 writes K_IC into calibration.json, the
   report and material.in.
@@ -25,13 +26,14 @@ from softbond import calibrate as cal
 from softbond import calibrate_targets as extra
 
 DRIVER = "bin/softbond"
+LEFM_RUNS = 4   # runs to meet K ~ f^0.5 from the prior -2.1 (pinned: the update is deterministic)
 BASE = ["--E", "17.27e9", "--nu", "0.30", "--ucs", "87.16e6", "--uts", "6.90e6"]
 
 
-def synthetic(p, kic_exponent=0.5, particles=1000):
+def synthetic(p, kic_exponent=-2.1, particles=1000):
     """Measurements of a model whose responses are exact power laws of the parameters."""
     e = 15.0 * (p["Ec"] / 20e9) * (p["kappa"] / 4.0) ** -0.2
-    uts = 7.0 * (p["sigma"] / 15e6) * (p["chi"] / 6.67) ** 0.3
+    uts = 7.0 * (p["sigma"] / 15e6) * (p["chi"] / 6.67) ** 0.3 * p.get("radius", 1.0) ** -0.5
     m = {"E": e, "nu": 0.3 * (p["kappa"] / 4.0) ** 0.35, "uts": uts,
          "ratio": 12.0 + 3.0 * math.log(p["chi"] / 6.67), "peak_strain": 0.006,
          "wall_s": 0.0, "cpu_s": 0.0, "why": {}}
@@ -44,6 +46,12 @@ def synthetic(p, kic_exponent=0.5, particles=1000):
     if "varpi" in p:
         m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.76
     return m
+
+
+def radius_for(kic_mpa, exponent):
+    """The radius factor that meets kic_mpa at the UTS target (6.9 of the synthetic 7 MPa):
+    there sigma chi^0.3 = (6.9 / 7) f^0.5, so K = (6.9 / 7) f^(exponent + 0.5)."""
+    return (kic_mpa / (6.9 / 7.0)) ** (1.0 / (exponent + 0.5))
 
 
 def calibrate_synthetic(argv, model, budget=12):
@@ -90,10 +98,8 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
     def test_kic_with_the_prior_exponent_is_met_by_the_first_step(self):
         status, runs = calibrate_synthetic(BASE + ["--kic", "1.1e6"] + self.EXACT, synthetic)
         self.assertEqual((status, len(runs)), ("converged", 2))
-        # K = sqrt(f) UTS / 7 MPa (K and UTS both proportional to sigma chi^0.3): at the UTS
-        # target f = (1.1 / (6.9 / 7))^2
-        want = (1.1 / (6.9 / 7.0)) ** 2
-        self.assertAlmostEqual(runs[-1]["params"]["radius"] / want, 1.0, delta=2e-3)
+        self.assertAlmostEqual(runs[-1]["params"]["radius"] / radius_for(1.1, -2.1), 1.0,
+                               delta=2e-3)
 
     def test_phi_by_mu_with_the_prior_exponent_is_met_by_the_first_step(self):
         status, runs = calibrate_synthetic(BASE + ["--phi", "29"] + self.EXACT, synthetic)
@@ -109,21 +115,29 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
         self.assertAlmostEqual(runs[-1]["params"]["varpi"] / want, 1.0, delta=2e-3)
         self.assertNotIn("friction", runs[-1]["params"])
 
-    def test_a_wrong_prior_exponent_is_corrected_by_broyden(self):
+    def test_the_lefm_exponent_against_the_measured_prior_is_found_by_broyden(self):
+        # K = c sigma chi^0.3 f^0.5 exactly (LEFM), the prior's -2.1 of the opposite sign: the
+        # first step goes the wrong way, the secant of the second run turns it
         status, runs = calibrate_synthetic(BASE + ["--kic", "1.1e6"],
-                                           lambda p: synthetic(p, kic_exponent=0.8))
-        self.assertEqual((status, len(runs)), ("converged", 3))
+                                           lambda p: synthetic(p, kic_exponent=0.5))
+        self.assertEqual((status, len(runs)), ("converged", LEFM_RUNS))
+        self.assertLess(runs[1]["params"]["radius"], 1.0)
+        self.assertAlmostEqual(runs[-1]["params"]["radius"] / radius_for(1.1, 0.5), 1.0,
+                               delta=0.03 / 1.0)   # K within --tol 3 %, K ~ f^1 at the UTS
 
-    def test_kic_needing_far_smaller_particles_stops_with_the_count(self):
-        # K = sqrt(f) MPa m^0.5 at the start: 0.2 at the UTS target needs f = (0.2 / (6.9/7))^2
-        # = 0.041, below 0.5 / 1.25
+    def test_kic_needing_much_smaller_particles_stops_with_the_count(self):
+        status, runs = calibrate_synthetic(BASE + ["--kic", "10e6"], synthetic)
+        self.assertEqual(len(runs), 1)
+        self.assertIn("target kic = 10 MPa m^0.5 cannot be reached", status)
+        self.assertIn("outside the accepted radius factor [0.5, 1.5]", status)
+        factor = radius_for(10.0, -2.1)
+        self.assertIn("needs particles %.3g x the default radius" % factor, status)
+        self.assertIn("about %s particles" % "{:,}".format(int(round(1000 / factor ** 3))), status)
+
+    def test_kic_needing_much_larger_particles_stops_as_well(self):
         status, runs = calibrate_synthetic(BASE + ["--kic", "0.2e6"], synthetic)
         self.assertEqual(len(runs), 1)
-        self.assertIn("target kic = 0.2 MPa m^0.5 cannot be reached", status)
-        self.assertIn("outside the accepted radius factor [0.5, 1.5]", status)
-        factor = (0.2 / (6.9 / 7.0)) ** 2
-        count = "{:,}".format(int(round(1000 / factor ** 3)))
-        self.assertIn("about %s particles" % count, status)
+        self.assertIn("needs particles %.3g x the default radius" % radius_for(0.2, -2.1), status)
 
     def test_without_the_new_targets_the_update_is_the_four_parameter_one(self):
         a = cal.parse_args(BASE)

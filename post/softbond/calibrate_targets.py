@@ -52,19 +52,19 @@ BEYOND_BOUND = 1.25
 # Only the parameters in a run's parameter set take part (start_params adds the --phi-by one).
 PARAMS = (("radius", "kic", -2.1, RADIUS_BOUNDS),
           ("friction", "phi", 0.15, FRICTION_BOUNDS),
-          ("varpi", "phi", 0.76, VARPI_BOUNDS))
+          ("varpi", "phi", 0.84, VARPI_BOUNDS))
 PHI_BY = {"mu": "friction", "varpi": "varpi"}
 # Prior Jacobian entries d ln(quantity) / d ln(parameter) (calibrate.PRIOR).  K_IC and the
 # UTS in the radius factor: measured on the quick specimens (SCB D = 36 mm, Table 1, seed 1;
 # README): f 0.8 -> 1 lowers K_IC from 1.484 to 0.928 MPa m^0.5 (-2.1, not LEFM's +0.5: the
 # ligament is 2 - 4 particle diameters long) and the UTS from 8.658 to 7.739 MPa (-0.50).
 # K_IC is proportional to the bond strength (as every strength) and rises with chi as the
-# UTS does.  phi: measured on the tiny cylinder, Table 1, sigma3 = 0
-# and 10 MPa (README): mu 0.5 -> 1 raises phi from 34.6 to 38.3 deg (0.15); varpi 2 -> 5
-# raises it from 18.1 to 36.4 deg (0.76), while above varpi ~ 5 phi hardly moves.
+# UTS does.  phi: measured on the tiny cylinder, Table 1, sigma3 = 0,
+# 5 and 10 MPa (README): mu 0.5 -> 1 raises phi from 34.6 to 38.3 deg (0.15); varpi 2 -> 5
+# raises it from 16.8 to 36.4 deg (0.84), while above varpi ~ 5 phi hardly moves.
 PRIOR = {("kic", "radius"): -2.1, ("uts", "radius"): -0.5, ("kic", "sigma"): 1.0,
          ("kic", "chi"): 0.3,
-         ("phi", "friction"): 0.15, ("phi", "varpi"): 0.76}
+         ("phi", "friction"): 0.15, ("phi", "varpi"): 0.84}
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
@@ -75,7 +75,7 @@ def add_options(p: argparse.ArgumentParser) -> None:
         "prior, finer particles tougher; f in [%g, %g]); --phi moves the contact friction mu "
         "(--phi-by mu, the default: a higher mu, a higher phi; prior d ln phi / d ln mu = 0.15, "
         "mu in [%g, %g]) or varpi = tau_c/sigma_c (--phi-by varpi: a lower varpi, more shear "
-        "bond failure, a lower phi; prior 0.76, measured for varpi 2 - 5; above about 5 phi "
+        "bond failure, a lower phi; prior 0.84, measured for varpi 2 - 5; above about 5 phi "
         "hardly moves with varpi; varpi in [%g, %g])."
         % (RADIUS_BOUNDS + FRICTION_BOUNDS + VARPI_BOUNDS))
     g.add_argument("--kic", type=float, help="target mode-I toughness K_IC [Pa m^0.5]")

@@ -4,14 +4,14 @@
 - The update on synthetic responses with known exponents (no LIGGGHTS): every quantity a
   power law of the parameters (the ratio linear in ln chi).  With the exponents of the priors
   (K_IC = c sigma chi^0.3 f^-2.1 and UTS ~ f^-0.5, the measured ones; phi = c mu^0.15 or
-  c varpi^0.76) the first Newton step is exact, so the second run meets every target.  With
+  c varpi^0.84) the first Newton step is exact, so the second run meets every target.  With
   LEFM's K_IC = c sigma chi^0.3 f^0.5, of the opposite sign to the prior, the first step goes
   the wrong way and Broyden's update turns it: the targets are met at run 4.  A K_IC that needs
   particles far smaller (or larger) than the radius range allows stops at run 1 naming the
   target, the radius range and the particle count it would take.
 - Without --kic and --phi the update is the four-parameter one (same parameters, same jobs).
-- A tiny end-to-end run with --kic and --budget 1 writes K_IC into calibration.json, the
-  report and material.in.
+- A tiny end-to-end run with --kic, --phi and --budget 1 runs its five tests and writes K_IC
+  and phi into calibration.json, the report and material.in.
 """
 
 import argparse
@@ -44,7 +44,7 @@ def synthetic(p, kic_exponent=-2.1, particles=1000):
     if "friction" in p:
         m["phi"] = 30.0 * (p["friction"] / 0.5) ** 0.15
     if "varpi" in p:
-        m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.76
+        m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.84
     return m
 
 
@@ -111,7 +111,7 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
         status, runs = calibrate_synthetic(BASE + ["--phi", "29", "--phi-by", "varpi"] +
                                            self.EXACT, synthetic)
         self.assertEqual((status, len(runs)), ("converged", 2))
-        want = 21.33 * (29.0 / 30.0) ** (1 / 0.76)
+        want = 21.33 * (29.0 / 30.0) ** (1 / 0.84)
         self.assertAlmostEqual(runs[-1]["params"]["varpi"] / want, 1.0, delta=2e-3)
         self.assertNotIn("friction", runs[-1]["params"])
 
@@ -150,22 +150,31 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
             dict(p, radius=1.0, friction=0.5))}])], ["Ec", "kappa", "sigma", "chi"])
 
 
-class TinyRunWithKic(unittest.TestCase):
-    def test_one_run_writes_the_kic_columns(self):
-        out = temp_dir("calibrate-kic-")
+class TinyRunWithKicAndPhi(unittest.TestCase):
+    def test_one_run_writes_the_kic_and_phi_columns(self):
+        # One run: UCS, UTS, the SCB (D = 24 mm) and triaxial tests at 5 and 10 MPa, all on
+        # the default radii (f = 1) and mu = 0.5 of the start.
+        out = temp_dir("calibrate-kic-phi-")
         rc, text = run_driver(DRIVER, ["calibrate"] + BASE + [
-            "--kic", "1.5e6", "--scale", "tiny", "--budget", "1", "--out", out])
+            "--kic", "1.5e6", "--phi", "35", "--scale", "tiny", "--budget", "1", "--out", out])
         self.assertEqual(rc, 1, text)
         self.assertIn("budget exhausted", text)
         doc = json.load(open(os.path.join(out, "calibration.json")))
         run = doc["runs"][0]
-        self.assertEqual(run["params"]["radius"], 1.0)
+        self.assertEqual((run["params"]["radius"], run["params"]["friction"]), (1.0, 0.5))
         self.assertGreater(run["measured"]["kic"], 0.0)
+        self.assertTrue(0.0 < run["measured"]["phi"] < 90.0, run["measured"])
         self.assertEqual((doc["kic_test"], doc["kic_size_m"]), ("scb", 0.024))
+        self.assertEqual((doc["phi_by"], doc["phi_confining_mpa"]), ("mu", [5.0, 10.0]))
         report = open(os.path.join(out, "REPORT.md")).read()
-        self.assertIn("| radius factor f | E | nu | ucs | uts | ratio | kic |", report)
-        self.assertIn("kic %.4g" % run["measured"]["kic"],
-                      open(os.path.join(out, "material.in")).read())
+        self.assertIn("| radius factor f | μ | E | nu | ucs | uts | ratio | kic | phi |", report)
+        snippet = open(os.path.join(out, "material.in")).read()
+        self.assertIn("kic %.4g" % run["measured"]["kic"], snippet)
+        self.assertIn("phi %.4g" % run["measured"]["phi"], snippet)
+        self.assertRegex(snippet, r"(?m)^variable mu +index 0.5$")
+        runs = os.path.join(out, "runs")
+        self.assertEqual(sorted(k.split("-")[0] for k in os.listdir(runs)),
+                         ["scb", "triaxial", "triaxial", "ucs", "uts"])
 
 
 if __name__ == "__main__":

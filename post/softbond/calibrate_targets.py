@@ -24,7 +24,7 @@ corrects them after every run, as for the four base parameters.
 
 import argparse
 import math
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Tuple
 
 from softbond import engine as sb
 
@@ -68,6 +68,7 @@ PRIOR = {("kic", "radius"): -2.1, ("uts", "radius"): -0.5, ("kic", "sigma"): 1.0
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
+    """The options of the added targets, in their own group of --help."""
     g = p.add_argument_group(
         "toughness and friction-angle targets",
         "--kic moves the particle radius factor f (LEFM: K_IC ~ UTS sqrt(grain size); "
@@ -120,6 +121,7 @@ def check(prog: str, a: argparse.Namespace) -> None:
 
 
 def confining_list(prog: str, text: str) -> List[float]:
+    """The confining stresses above 0 of --phi-confining [MPa], sorted (0 is the UCS test)."""
     try:
         values = [float(w) for w in text.split(",")]
     except ValueError:
@@ -172,6 +174,7 @@ def radius_options(p: Dict[str, float]) -> Dict[str, float]:
 
 
 def cylinder(a: argparse.Namespace, p: Dict[str, float]) -> sb.Sample:
+    """The UCS/UTS/triaxial cylinder of the scale, at the radius factor of p."""
     return sb.Sample(a.scale, a.seed, **radius_options(p))
 
 
@@ -251,7 +254,7 @@ def predicted_params(a: argparse.Namespace, history: List[Dict]) -> Dict[str, fl
     return {n: last["params"][n] * math.exp(s) for (n, _, _), s in zip(act, steps)}
 
 
-def out_of_reach(value: float, bounds, at_bound: bool) -> bool:
+def out_of_reach(value: float, bounds: Tuple[float, float], at_bound: bool) -> bool:
     """Far beyond a bound, or beyond it with the parameter already there."""
     lo, hi = bounds
     if value < lo / BEYOND_BOUND or value > hi * BEYOND_BOUND:
@@ -274,7 +277,9 @@ def unreachable(a: argparse.Namespace, history: List[Dict]) -> Optional[str]:
     return None
 
 
-def kic_message(a, history, factor, seen) -> str:
+def kic_message(a: argparse.Namespace, history: List[Dict], factor: float,
+                seen: List[float]) -> str:
+    """Why the K_IC target is out of reach: the radius and particle count it needs."""
     last = history[-1]
     f_now = last["params"]["radius"]
     n_now = last["measured"].get("kic_particles")
@@ -292,7 +297,9 @@ def kic_message(a, history, factor, seen) -> str:
                max(h["params"]["radius"] for h in history)))
 
 
-def phi_message(a, history, value, seen) -> str:
+def phi_message(a: argparse.Namespace, history: List[Dict], value: float,
+                seen: List[float]) -> str:
+    """Why the phi target is out of reach: the mu or varpi it needs."""
     name = PHI_BY[a.phi_by]
     lo, hi = [bounds for n, _, _, bounds in PARAMS if n == name][0]
     what = "mu" if name == "friction" else "varpi = tau_c/sigma_c"
@@ -319,16 +326,19 @@ def progress_text(p: Dict[str, float]) -> str:
 
 
 def param_headers(a: argparse.Namespace) -> List[str]:
+    """REPORT.md column heads of the added parameters."""
     return (["radius factor f"] if "kic" in a.targets else []) + (
         [{"mu": "μ", "varpi": "ϖ = τ̄c/σ̄c"}[a.phi_by]] if "phi" in a.targets else [])
 
 
 def param_cells(a: argparse.Namespace, p: Dict[str, float]) -> List[str]:
+    """REPORT.md cells of the added parameters of one run."""
     return (["%.4g" % p["radius"]] if "kic" in a.targets else []) + (
         ["%.4g" % p[PHI_BY[a.phi_by]]] if "phi" in a.targets else [])
 
 
 def specimen_text(a: argparse.Namespace) -> str:
+    """The notched specimen in words."""
     if a.kic_test == "scb":
         return "SCB half disc D = %g mm, B = D/2, notch 0.5 R" % (1e3 * a.kic_size)
     return "beam W = B = %g mm, S = 4 W, notch 0.5 W" % (1e3 * a.kic_size)

@@ -44,9 +44,13 @@ KIC_RANGE = (1e4, 1e8)                   # [Pa m^0.5]
 PHI_RANGE = (0.0, 90.0)                  # [deg], both open
 CONFINING_RANGE_MPA = (0.0, 200.0)
 DEFAULT_CONFINING_MPA = {"tiny": "0,5,10", "quick": "0,10,20", "paper": "0,10,20"}
-# A prediction this far beyond a bound (in the factor) stops the calibration at once; nearer
-# ones are tried at the bound first (the prior may be off by that much).
+# A prediction of the first run (the measured prior) this far beyond a bound (in the factor)
+# stops the calibration at once; nearer ones, and later runs' predictions (whose Broyden
+# Jacobian rests on a few scattered K_IC values), are tried at the bound first.
 BEYOND_BOUND = 1.25
+# The radius factor changes by at most this factor per run: K_IC of one notched specimen
+# scatters by 10 - 20 % between packings, so a secant from two runs can ask for any size.
+MAX_RADIUS_STEP = 1.2
 
 # (parameter, the quantity it governs, its diagonal prior, bounds), as calibrate.PARAMS.
 # Only the parameters in a run's parameter set take part (start_params adds the --phi-by one).
@@ -254,6 +258,16 @@ def predicted_params(a: argparse.Namespace, history: List[Dict]) -> Dict[str, fl
     return {n: last["params"][n] * math.exp(s) for (n, _, _), s in zip(act, steps)}
 
 
+def limit_steps(last: Dict[str, float], p: Dict[str, float]) -> Dict[str, float]:
+    """p with the radius factor's change from the last run limited to MAX_RADIUS_STEP."""
+    if "radius" not in p:
+        return p
+    p = dict(p)
+    lo, hi = last["radius"] / MAX_RADIUS_STEP, last["radius"] * MAX_RADIUS_STEP
+    p["radius"] = float("%.4g" % min(hi, max(lo, p["radius"])))
+    return p
+
+
 def out_of_reach(value: float, bounds: Tuple[float, float], at_bound: bool) -> bool:
     """Far beyond a bound, or beyond it with the parameter already there."""
     lo, hi = bounds
@@ -271,7 +285,8 @@ def unreachable(a: argparse.Namespace, history: List[Dict]) -> Optional[str]:
     for name, q, _, bounds in PARAMS:
         if name not in predicted or abs(last["error"].get(q) or 0.0) <= a.tol:
             continue
-        if out_of_reach(predicted[name], bounds, last["params"][name] in bounds):
+        at_bound = last["params"][name] in bounds
+        if (len(history) == 1 or at_bound) and out_of_reach(predicted[name], bounds, at_bound):
             seen = [h["measured"][q] for h in history if h["measured"].get(q) is not None]
             return (kic_message if q == "kic" else phi_message)(a, history, predicted[name], seen)
     return None

@@ -6,7 +6,8 @@
   (K_IC = c sigma chi^0.3 f^-2.1 and UTS ~ f^-0.5, the measured ones; phi = c mu^0.15 or
   c varpi^0.84) the first Newton step is exact, so the second run meets every target.  With
   LEFM's K_IC = c sigma chi^0.3 f^0.5, of the opposite sign to the prior, the first step goes
-  the wrong way and Broyden's update turns it: the targets are met at run 4.  A K_IC that needs
+  the wrong way and Broyden's update turns it, the radius factor moving by at most 1.2 per
+  run: the targets are met at run 7.  A K_IC that needs
   particles far smaller (or larger) than the radius range allows stops at run 1 naming the
   target, the radius range and the particle count it would take.
 - Without --kic and --phi the update is the four-parameter one (same parameters, same jobs).
@@ -26,7 +27,7 @@ from softbond import calibrate as cal
 from softbond import calibrate_targets as extra
 
 DRIVER = "bin/softbond"
-LEFM_RUNS = 4   # runs to meet K ~ f^0.5 from the prior -2.1 (pinned: the update is deterministic)
+LEFM_RUNS = 7   # runs to meet K ~ f^0.5 from the prior -2.1 (pinned: the update is deterministic)
 BASE = ["--E", "17.27e9", "--nu", "0.30", "--ucs", "87.16e6", "--uts", "6.90e6"]
 
 
@@ -69,7 +70,7 @@ def calibrate_synthetic(argv, model, budget=12):
         why = extra.unreachable(a, history) or cal.unreachable(a, history)
         if why:
             return "unreachable: " + why, history
-        params = cal.next_params(a, history)
+        params = extra.limit_steps(history[-1]["params"], cal.next_params(a, history))
     return "budget exhausted", history
 
 
@@ -124,6 +125,12 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
         self.assertLess(runs[1]["params"]["radius"], 1.0)
         self.assertAlmostEqual(runs[-1]["params"]["radius"] / radius_for(1.1, 0.5), 1.0,
                                delta=0.03 / 1.0)   # K within --tol 3 %, K ~ f^1 at the UTS
+
+    def test_the_radius_factor_moves_by_at_most_1_2_per_run(self):
+        self.assertEqual(extra.limit_steps({"radius": 1.0}, {"radius": 0.3, "Ec": 1.0}),
+                         {"radius": 0.8333, "Ec": 1.0})
+        self.assertEqual(extra.limit_steps({"radius": 1.0}, {"radius": 1.1}), {"radius": 1.1})
+        self.assertEqual(extra.limit_steps({"Ec": 1.0}, {"Ec": 5.0}), {"Ec": 5.0})
 
     def test_kic_needing_much_smaller_particles_stops_with_the_count(self):
         status, runs = calibrate_synthetic(BASE + ["--kic", "10e6"], synthetic)

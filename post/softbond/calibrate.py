@@ -423,7 +423,7 @@ def main(argv):
                 run, "; ".join("%s: %s" % kv for kv in sorted(measured["why"].items())),
                 os.path.join(a.out, "runs"))
             break
-        params = extra.limit_steps(history[-1]["params"], next_params(a, history))
+        params = extra.next_params(a, history, next_params)
     write_outputs(a, history, status, t0)
     print("%s: %s after %d runs -> %s/material.in" % (PROG, status, len(history), a.out))
     return 0 if status == "converged" else (3 if status.startswith("unreachable") else 1)

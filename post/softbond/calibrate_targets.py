@@ -24,7 +24,7 @@ corrects them after every run, as for the four base parameters.
 
 import argparse
 import math
-from typing import Dict, List, Optional, Tuple
+from typing import Callable, Dict, List, Optional, Tuple
 
 from softbond import engine as sb
 
@@ -44,9 +44,9 @@ KIC_RANGE = (1e4, 1e8)                   # [Pa m^0.5]
 PHI_RANGE = (0.0, 90.0)                  # [deg], both open
 CONFINING_RANGE_MPA = (0.0, 200.0)
 DEFAULT_CONFINING_MPA = {"tiny": "0,5,10", "quick": "0,10,20", "paper": "0,10,20"}
-# A prediction of the first run (the measured prior) this far beyond a bound (in the factor)
-# stops the calibration at once; nearer ones, and later runs' predictions (whose Broyden
-# Jacobian rests on a few scattered K_IC values), are tried at the bound first.
+# A prediction this far beyond a bound (in the factor) stops the calibration at once (for the
+# radius: made at the first run, or once the other targets are met at the current radius);
+# nearer ones are tried at the bound first.
 BEYOND_BOUND = 1.25
 # The radius factor changes by at most this factor per run: K_IC of one notched specimen
 # scatters by 10 - 20 % between packings, so a secant from two runs can ask for any size.
@@ -258,6 +258,63 @@ def predicted_params(a: argparse.Namespace, history: List[Dict]) -> Dict[str, fl
     return {n: last["params"][n] * math.exp(s) for (n, _, _), s in zip(act, steps)}
 
 
+def radius_segment(history: List[Dict]) -> List[Dict]:
+    """The last runs at the last run's radius factor (all runs without one)."""
+    f = history[-1]["params"].get("radius")
+    k = len(history)
+    while k > 0 and history[k - 1]["params"].get("radius") == f:
+        k -= 1
+    return history[k:]
+
+
+def base_met(a: argparse.Namespace, run: Dict) -> bool:
+    """Every target but K_IC within --tol in the run."""
+    return all(v is not None and abs(v) <= a.tol for q, v in run["error"].items() if q != "kic")
+
+
+def kic_slope(a: argparse.Namespace, history: List[Dict]) -> float:
+    """d ln K_IC / d ln f at the other targets: the secant of the last two runs at different
+    radii that met them, else the priors' (K ~ sigma f^-2.1 and UTS ~ sigma f^-0.5, so at a
+    fixed UTS K ~ f^-1.6)."""
+    met = [h for h in history if base_met(a, h) and h["measured"].get("kic")]
+    for h in reversed(met[:-1]):
+        if h["params"]["radius"] != met[-1]["params"]["radius"]:
+            return (math.log(met[-1]["measured"]["kic"] / h["measured"]["kic"]) /
+                    math.log(met[-1]["params"]["radius"] / h["params"]["radius"]))
+    return PRIOR[("kic", "radius")] - PRIOR[("uts", "radius")] * PRIOR[("kic", "sigma")]
+
+
+def radius_needed(a: argparse.Namespace, history: List[Dict]) -> float:
+    """The radius factor that meets the K_IC target along kic_slope."""
+    last = history[-1]
+    slope = kic_slope(a, history)
+    step = math.log(a.targets["kic"] / last["measured"]["kic"]) / slope if slope else math.inf
+    return last["params"]["radius"] * math.exp(max(-50.0, min(50.0, step)))
+
+
+def next_params(a: argparse.Namespace, history: List[Dict],
+                base_next: Callable[[argparse.Namespace, List[Dict]], Dict[str, float]]
+                ) -> Dict[str, float]:
+    """The next run's parameters: calibrate.next_params (base_next) unchanged without --kic.
+
+    With --kic every radius factor makes new packings, whose E, nu and strengths scatter by
+    5 - 10 % (README), so Broyden learns only from the runs at one radius (radius_segment)
+    and the K_IC target is not in its system: the radius stays until the other targets are
+    met, then moves to radius_needed (by at most MAX_RADIUS_STEP) with sigma_c scaled by
+    f^0.5 to keep the UTS (the prior d ln UTS / d ln f = -0.5)."""
+    last = history[-1]
+    if "radius" not in last["params"]:
+        return base_next(a, history)
+    held = argparse.Namespace(**vars(a))
+    held.targets = {q: t for q, t in a.targets.items() if q != "kic"}
+    if not base_met(a, last) or last["measured"].get("kic") is None:
+        return base_next(held, radius_segment(history))
+    p = limit_steps(last["params"], dict(last["params"], radius=radius_needed(a, history)))
+    ratio = p["radius"] / last["params"]["radius"]
+    p["sigma"] = float("%.4g" % (p["sigma"] * ratio ** (-PRIOR[("uts", "radius")])))
+    return p
+
+
 def limit_steps(last: Dict[str, float], p: Dict[str, float]) -> Dict[str, float]:
     """p with the radius factor's change from the last run limited to MAX_RADIUS_STEP."""
     if "radius" not in p:
@@ -281,12 +338,17 @@ def unreachable(a: argparse.Namespace, history: List[Dict]) -> Optional[str]:
     last = history[-1]
     if not any(q in a.targets and last["measured"].get(q) is not None for q in ("kic", "phi")):
         return None
-    predicted = predicted_params(a, history)
+    held = argparse.Namespace(**vars(a))
+    held.targets = {q: t for q, t in a.targets.items() if q != "kic"}
+    predicted = predicted_params(held, radius_segment(history))
+    if "radius" in last["params"] and last["measured"].get("kic") and (
+            len(history) == 1 or base_met(a, last)):
+        predicted["radius"] = radius_needed(a, history)
     for name, q, _, bounds in PARAMS:
         if name not in predicted or abs(last["error"].get(q) or 0.0) <= a.tol:
             continue
         at_bound = last["params"][name] in bounds
-        if (len(history) == 1 or at_bound) and out_of_reach(predicted[name], bounds, at_bound):
+        if out_of_reach(predicted[name], bounds, at_bound):
             seen = [h["measured"][q] for h in history if h["measured"].get(q) is not None]
             return (kic_message if q == "kic" else phi_message)(a, history, predicted[name], seen)
     return None

@@ -4,12 +4,12 @@
 - The update on synthetic responses with known exponents (no LIGGGHTS): every quantity a
   power law of the parameters (the ratio linear in ln chi).  With the exponents of the priors
   (K_IC = c sigma chi^0.3 f^-2.1 and UTS ~ f^-0.5, the measured ones; phi = c mu^0.15 or
-  c varpi^0.84) the first Newton step is exact, so the second run meets every target.  With
-  LEFM's K_IC = c sigma chi^0.3 f^0.5, of the opposite sign to the prior, the first step goes
-  the wrong way and Broyden's update turns it, the radius factor moving by at most 1.2 per
-  run: the targets are met at run 7.  A K_IC that needs
-  particles far smaller (or larger) than the radius range allows stops at run 1 naming the
-  target, the radius range and the particle count it would take.
+  c varpi^0.84) the first Newton step is exact: run 2 meets every target, with --kic the four
+  others at f = 1 and run 3 K_IC by one radius step.  With LEFM's K_IC = c sigma chi^0.3
+  f^0.5, of the opposite sign, that radius step goes the wrong way and the secant of runs 2
+  and 3 turns it: the targets are met at run 4.  The radius factor moves by at most 1.2 per
+  run.  A K_IC that needs particles far smaller (or larger) than the radius range allows
+  stops at run 1 naming the target, the radius range and the particle count it would take.
 - Without --kic and --phi the update is the four-parameter one (same parameters, same jobs).
 - A tiny end-to-end run with --kic, --phi and --budget 1 runs its five tests and writes K_IC
   and phi into calibration.json, the report and material.in.
@@ -27,7 +27,7 @@ from softbond import calibrate as cal
 from softbond import calibrate_targets as extra
 
 DRIVER = "bin/softbond"
-LEFM_RUNS = 7   # runs to meet K ~ f^0.5 from the prior -2.1 (pinned: the update is deterministic)
+LEFM_RUNS = 4   # runs to meet K ~ f^0.5 from the prior -2.1 (module docstring)
 BASE = ["--E", "17.27e9", "--nu", "0.30", "--ucs", "87.16e6", "--uts", "6.90e6"]
 
 
@@ -70,7 +70,7 @@ def calibrate_synthetic(argv, model, budget=12):
         why = extra.unreachable(a, history) or cal.unreachable(a, history)
         if why:
             return "unreachable: " + why, history
-        params = extra.limit_steps(history[-1]["params"], cal.next_params(a, history))
+        params = extra.next_params(a, history, cal.next_params)
     return "budget exhausted", history
 
 
@@ -96,9 +96,12 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
     # an exact step still leaves relative errors up to about 1e-3; the tolerance is above that.
     EXACT = ["--tol", "0.002"]
 
-    def test_kic_with_the_prior_exponent_is_met_by_the_first_step(self):
+    def test_kic_with_the_prior_exponent_is_met_by_the_first_radius_step(self):
+        # run 2 meets the four other targets at f = 1 (one exact Newton step), run 3 K_IC by
+        # one radius step along the prior slope at a fixed UTS, -1.6
         status, runs = calibrate_synthetic(BASE + ["--kic", "1.1e6"] + self.EXACT, synthetic)
-        self.assertEqual((status, len(runs)), ("converged", 2))
+        self.assertEqual((status, len(runs)), ("converged", 3))
+        self.assertEqual(runs[1]["params"]["radius"], 1.0)
         self.assertAlmostEqual(runs[-1]["params"]["radius"] / radius_for(1.1, -2.1), 1.0,
                                delta=2e-3)
 
@@ -116,13 +119,14 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
         self.assertAlmostEqual(runs[-1]["params"]["varpi"] / want, 1.0, delta=2e-3)
         self.assertNotIn("friction", runs[-1]["params"])
 
-    def test_the_lefm_exponent_against_the_measured_prior_is_found_by_broyden(self):
-        # K = c sigma chi^0.3 f^0.5 exactly (LEFM), the prior's -2.1 of the opposite sign: the
-        # first step goes the wrong way, the secant of the second run turns it
+    def test_the_lefm_exponent_against_the_measured_prior_is_found_by_the_secant(self):
+        # K = c sigma chi^0.3 f^0.5 exactly (LEFM), so K ~ f^1 at a fixed UTS against the
+        # prior's -1.6: the first radius step (run 3) goes the wrong way, the secant of runs 2
+        # and 3 is exact and run 4 meets K_IC
         status, runs = calibrate_synthetic(BASE + ["--kic", "1.1e6"],
                                            lambda p: synthetic(p, kic_exponent=0.5))
         self.assertEqual((status, len(runs)), ("converged", LEFM_RUNS))
-        self.assertLess(runs[1]["params"]["radius"], 1.0)
+        self.assertLess(runs[2]["params"]["radius"], 1.0)
         self.assertAlmostEqual(runs[-1]["params"]["radius"] / radius_for(1.1, 0.5), 1.0,
                                delta=0.03 / 1.0)   # K within --tol 3 %, K ~ f^1 at the UTS
 
@@ -137,14 +141,15 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
         self.assertEqual(len(runs), 1)
         self.assertIn("target kic = 10 MPa m^0.5 cannot be reached", status)
         self.assertIn("outside the accepted radius factor [0.5, 1.5]", status)
-        factor = radius_for(10.0, -2.1)
+        # at run 1 (K = 1 MPa m^0.5) along the prior slope at a fixed UTS, -1.6
+        factor = 10.0 ** (1 / -1.6)
         self.assertIn("needs particles %.3g x the default radius" % factor, status)
         self.assertIn("about %s particles" % "{:,}".format(int(round(1000 / factor ** 3))), status)
 
     def test_kic_needing_much_larger_particles_stops_as_well(self):
         status, runs = calibrate_synthetic(BASE + ["--kic", "0.2e6"], synthetic)
         self.assertEqual(len(runs), 1)
-        self.assertIn("needs particles %.3g x the default radius" % radius_for(0.2, -2.1), status)
+        self.assertIn("needs particles %.3g x the default radius" % 0.2 ** (1 / -1.6), status)
 
     def test_without_the_new_targets_the_update_is_the_four_parameter_one(self):
         a = cal.parse_args(BASE)

@@ -9,14 +9,15 @@ friction angle phi (doc: examples/calibrate/README.md, "Toughness and friction a
       specimen of the run is made again when f changes).  Measured on the small SCB, K_IC
       falls as the particles grow (d ln K_IC / d ln f = -2.1 between f = 0.8 and 1, the prior;
       LEFM's +0.5 needs ligaments of many grains) and is not monotone: f = 1.25 jams (9.4).
-  --phi DEG [--phi-by mu|varpi] [--phi-confining LIST]
+  --phi DEG [--phi-by varpi|mu] [--phi-confining LIST]
       adds triaxial tests (examples/lab/in.triaxial) at the confining stresses of LIST [MPa;
       0 is the UCS test itself; default 0,10,20, tiny scale 0,5,10] to every run and one
-      parameter to the fitted ones: the point-contact friction coefficient mu (--phi-by mu,
-      the default; a higher mu, a higher phi) or the shear-to-normal bond strength ratio
-      varpi = tau_c / sigma_c (--phi-by varpi, --varpi its start value: a lower varpi lets
-      bonds fail in shear and lowers phi, measured below varpi ~ 5 only).  phi is the slope
-      of the Mohr-Coulomb line through the UCS and triaxial peaks (envelope_fit.py).
+      parameter to the fitted ones: the shear-to-normal bond strength ratio varpi =
+      tau_c / sigma_c (--phi-by varpi, the default, --varpi its start value: a lower varpi
+      lets bonds fail in shear and lowers phi) or the point-contact friction coefficient mu
+      (--phi-by mu; it raises phi on the tiny cylinder, the cohesion on the quick one).  phi
+      is the slope of the Mohr-Coulomb line through the UCS and triaxial peaks
+      (envelope_fit.py).
 
 The priors below are measured sensitivities (the README gives the runs); Broyden's update
 corrects them after every run, as for the four base parameters.
@@ -56,19 +57,19 @@ MAX_RADIUS_STEP = 1.2
 # Only the parameters in a run's parameter set take part (start_params adds the --phi-by one).
 PARAMS = (("radius", "kic", -2.1, RADIUS_BOUNDS),
           ("friction", "phi", 0.15, FRICTION_BOUNDS),
-          ("varpi", "phi", 0.84, VARPI_BOUNDS))
-PHI_BY = {"mu": "friction", "varpi": "varpi"}
+          ("varpi", "phi", 0.17, VARPI_BOUNDS))
+PHI_BY = {"varpi": "varpi", "mu": "friction"}
 # Prior Jacobian entries d ln(quantity) / d ln(parameter) (calibrate.PRIOR).  K_IC and the
 # UTS in the radius factor: measured on the quick specimens (SCB D = 36 mm, Table 1, seed 1;
 # README): f 0.8 -> 1 lowers K_IC from 1.484 to 0.928 MPa m^0.5 (-2.1, not LEFM's +0.5: the
 # ligament is 2 - 4 particle diameters long) and the UTS from 8.658 to 7.739 MPa (-0.50).
 # K_IC is proportional to the bond strength (as every strength) and rises with chi as the
-# UTS does.  phi: measured on the tiny cylinder, Table 1, sigma3 = 0,
-# 5 and 10 MPa (README): mu 0.5 -> 1 raises phi from 34.6 to 38.3 deg (0.15); varpi 2 -> 5
-# raises it from 16.8 to 36.4 deg (0.84), while above varpi ~ 5 phi hardly moves.
+# UTS does.  phi over sigma3 = 0, 10, 20 MPa on the quick cylinder (Table 1, README): varpi
+# 21.33 -> 5 lowers it from 38.8 to 30.4 deg (0.17); mu 0.5 -> 1 leaves it at 38.6 deg (the
+# cohesion rises) - the mu prior 0.15 is the tiny cylinder's (34.6 -> 38.3 deg over 0-10 MPa).
 PRIOR = {("kic", "radius"): -2.1, ("uts", "radius"): -0.5, ("kic", "sigma"): 1.0,
          ("kic", "chi"): 0.3,
-         ("phi", "friction"): 0.15, ("phi", "varpi"): 0.84}
+         ("phi", "friction"): 0.15, ("phi", "varpi"): 0.17}
 
 
 def add_options(p: argparse.ArgumentParser) -> None:
@@ -77,21 +78,21 @@ def add_options(p: argparse.ArgumentParser) -> None:
         "toughness and friction-angle targets",
         "--kic moves the particle radius factor f (LEFM: K_IC ~ UTS sqrt(grain size); "
         "measured on the small SCB: d ln K_IC / d ln f = -2.1 between f = 0.8 and 1, the "
-        "prior, finer particles tougher; f in [%g, %g]); --phi moves the contact friction mu "
-        "(--phi-by mu, the default: a higher mu, a higher phi; prior d ln phi / d ln mu = 0.15, "
-        "mu in [%g, %g]) or varpi = tau_c/sigma_c (--phi-by varpi: a lower varpi, more shear "
-        "bond failure, a lower phi; prior 0.84, measured for varpi 2 - 5; above about 5 phi "
-        "hardly moves with varpi; varpi in [%g, %g])."
-        % (RADIUS_BOUNDS + FRICTION_BOUNDS + VARPI_BOUNDS))
+        "prior, finer particles tougher; f in [%g, %g]); --phi moves varpi = tau_c/sigma_c "
+        "(--phi-by varpi, the default: a lower varpi, more shear bond failure, a lower phi; "
+        "prior d ln phi / d ln varpi = 0.17 measured on the quick cylinder; varpi in [%g, %g]) "
+        "or the contact friction mu (--phi-by mu: prior 0.15 from the tiny cylinder; on the "
+        "quick one mu raises the cohesion and leaves phi; mu in [%g, %g])."
+        % (RADIUS_BOUNDS + VARPI_BOUNDS + FRICTION_BOUNDS))
     g.add_argument("--kic", type=float, help="target mode-I toughness K_IC [Pa m^0.5]")
     g.add_argument("--kic-test", default="scb", help="scb | beam: the notched test (scb)")
     g.add_argument("--kic-size", type=float,
                    help="SCB disc diameter or beam height [m] (the toughness study's small "
                         "size: 0.036 / 0.010; tiny scale 0.024 / 0.008)")
     g.add_argument("--phi", type=float, help="target Mohr-Coulomb friction angle [deg]")
-    g.add_argument("--phi-by", default="mu",
-                   help="mu | varpi: the parameter fitted to phi (mu; --varpi or the --start "
-                        "file's mu is its start value)")
+    g.add_argument("--phi-by", default="varpi",
+                   help="varpi | mu: the parameter fitted to phi (varpi; --varpi or the "
+                        "--start file's mu is its start value)")
     g.add_argument("--phi-confining",
                    help="confining stresses of the phi fit [MPa], 0 = the UCS test (0,10,20; "
                         "tiny scale 0,5,10: the tiny cylinder loses particles at 20 MPa)")
@@ -110,7 +111,7 @@ def check(prog: str, a: argparse.Namespace) -> None:
             sb.fail(prog, "--phi %g is outside the accepted range (0, 90) deg" % a.phi)
         a.targets["phi"] = a.phi
         if a.phi_by not in PHI_BY:
-            sb.fail(prog, "--phi-by %s is not accepted; accepted: mu | varpi" % a.phi_by)
+            sb.fail(prog, "--phi-by %s is not accepted; accepted: varpi | mu" % a.phi_by)
         if a.phi_by == "varpi" and not VARPI_BOUNDS[0] <= a.varpi <= VARPI_BOUNDS[1]:
             sb.fail(prog, "--varpi %g (the start of the --phi fit) is outside the accepted "
                     "range [%g, %g]" % ((a.varpi,) + VARPI_BOUNDS))

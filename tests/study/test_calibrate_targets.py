@@ -4,7 +4,7 @@
 - The update on synthetic responses with known exponents (no LIGGGHTS): every quantity a
   power law of the parameters (the ratio linear in ln chi).  With the exponents of the priors
   (K_IC = c sigma chi^0.3 f^-2.1 and UTS ~ f^-0.5, the measured ones; phi = c mu^0.15 or
-  c varpi^0.84) the first Newton step is exact: run 2 meets every target, with --kic the four
+  c varpi^0.17) the first Newton step is exact: run 2 meets every target, with --kic the four
   others at f = 1 and run 3 K_IC by one radius step.  With LEFM's K_IC = c sigma chi^0.3
   f^0.5, of the opposite sign, that radius step goes the wrong way and the secant of runs 2
   and 3 turns it: the targets are met at run 4.  The radius factor moves by at most 1.2 per
@@ -45,7 +45,7 @@ def synthetic(p, kic_exponent=-2.1, particles=1000):
     if "friction" in p:
         m["phi"] = 30.0 * (p["friction"] / 0.5) ** 0.15
     if "varpi" in p:
-        m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.84
+        m["phi"] = 30.0 * (p["varpi"] / 21.33) ** 0.17
     return m
 
 
@@ -82,7 +82,7 @@ class BadArgumentsAreRejected(unittest.TestCase):
                             (["--kic", "1e6", "--kic-test", "brazil"],
                              "--kic-test brazil is not accepted; accepted: scb | beam"),
                             (["--phi", "30", "--phi-by", "kappa"],
-                             "--phi-by kappa is not accepted; accepted: mu | varpi"),
+                             "--phi-by kappa is not accepted; accepted: varpi | mu"),
                             (["--phi", "30", "--phi-confining", "0"], "--phi-confining 0: needs"),
                             (["--phi", "30", "--phi-confining", "10,x"], "--phi-confining 10,x"),
                             (["--kic", "1e6", "--kic-size", "0.001"], "--kic-size 0.001 is outside")):
@@ -106,16 +106,16 @@ class UpdateOnSyntheticResponses(unittest.TestCase):
                                delta=2e-3)
 
     def test_phi_by_mu_with_the_prior_exponent_is_met_by_the_first_step(self):
-        status, runs = calibrate_synthetic(BASE + ["--phi", "29"] + self.EXACT, synthetic)
+        status, runs = calibrate_synthetic(BASE + ["--phi", "29", "--phi-by", "mu"] +
+                                           self.EXACT, synthetic)
         self.assertEqual((status, len(runs)), ("converged", 2))
         want = 0.5 * (29.0 / 30.0) ** (1 / 0.15)
         self.assertAlmostEqual(runs[-1]["params"]["friction"] / want, 1.0, delta=2e-3)
 
     def test_phi_by_varpi_with_the_prior_exponent_is_met_by_the_first_step(self):
-        status, runs = calibrate_synthetic(BASE + ["--phi", "29", "--phi-by", "varpi"] +
-                                           self.EXACT, synthetic)
+        status, runs = calibrate_synthetic(BASE + ["--phi", "29"] + self.EXACT, synthetic)
         self.assertEqual((status, len(runs)), ("converged", 2))
-        want = 21.33 * (29.0 / 30.0) ** (1 / 0.84)
+        want = 21.33 * (29.0 / 30.0) ** (1 / 0.17)
         self.assertAlmostEqual(runs[-1]["params"]["varpi"] / want, 1.0, delta=2e-3)
         self.assertNotIn("friction", runs[-1]["params"])
 
@@ -168,7 +168,8 @@ class TinyRunWithKicAndPhi(unittest.TestCase):
         # the default radii (f = 1) and mu = 0.5 of the start.
         out = temp_dir("calibrate-kic-phi-")
         rc, text = run_driver(DRIVER, ["calibrate"] + BASE + [
-            "--kic", "1.5e6", "--phi", "35", "--scale", "tiny", "--budget", "1", "--out", out])
+            "--kic", "1.5e6", "--phi", "35", "--phi-by", "mu", "--scale", "tiny", "--budget", "1",
+            "--out", out])
         self.assertEqual(rc, 1, text)
         self.assertIn("budget exhausted", text)
         doc = json.load(open(os.path.join(out, "calibration.json")))

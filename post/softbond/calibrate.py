@@ -16,10 +16,11 @@ model:
   chi           -> UCS/UTS  (the ratio rises with chi below chi*)
 and, with the optional targets (post/softbond/calibrate_targets.py), two more:
   radius factor -> K_IC     (K_IC ~ UTS sqrt(grain size): every specimen's rmin and rmax
-                             scale by f; a notched SCB or beam test joins every run)
-  mu or varpi   -> phi      (--phi-by: the contact friction mu raises the Mohr-Coulomb
-                             phi; a lower tau_c/sigma_c fails bonds in shear and lowers
-                             it; triaxial tests join every run)
+                             scale by f; a notched SCB or beam test joins every run; f
+                             moves once the other targets are met, outside Broyden's system)
+  varpi or mu   -> phi      (--phi-by: a lower tau_c/sigma_c fails bonds in shear and lowers
+                             the Mohr-Coulomb phi; the contact friction mu; triaxial tests
+                             join every run)
 Every step is a Newton step in log space (the ratio linearly) with a Jacobian that
 starts from the priors below (PRIOR) and is corrected by Broyden's update after each
 run; each parameter changes by at most a factor of 3 per step.  The run stops when every target is within --tol or after --budget runs.

@@ -18,6 +18,7 @@ HINTED_MODULES = (
     "softbond.envelope",
     "softbond.toughness",
     "softbond.labrun",
+    "softbond.calibrate_targets",
     "softbond.paraview.crack_common",
     "softbond.paraview.crack_state",
     "softbond.paraview.render_cracks",

@@ -1,7 +1,7 @@
 """examples/accuracy-cost/run: what accuracy costs in time, one knob at a time.
 
   examples/accuracy-cost/run [--quick | --tiny] [--jobs J] [--out DIR] [--knob LIST]
-      [--report-only]
+      [--report-only | --report-from CSV]
   examples/accuracy-cost/run --preset fast|standard|publication
 
 From one reference setting, the study varies one knob at a time (loading rate,
@@ -104,6 +104,9 @@ def parse_args(argv):
     p.add_argument("--preset", help="print the scene variables of a preset and exit")
     p.add_argument("--report-only", action="store_true",
                    help="write the report from the finished tests, run nothing")
+    p.add_argument("--report-from", metavar="CSV",
+                   help="write DIR/RESULTS.md and its plots from this results.csv (e.g. the "
+                        "committed rows) instead of the run directories; run nothing")
     a = p.parse_args(argv)
     check_args(a)
     return a
@@ -329,11 +332,30 @@ def describe(job, res):
                                             res.get("cpu_s", 0.0))
 
 
+def preset_rows() -> accuracy_report.PresetRows:
+    """What the preset and model-option tables list."""
+    return accuracy_report.PresetRows(PRESETS, PRESET_ORDER, CANDIDATES, tuple(BEREA_OPTIONS))
+
+
+def report_from_csv(a) -> int:
+    """RESULTS.md and the plots in --out from the results.csv --report-from."""
+    rows = accuracy_report.rows_from_csv(
+        sb.report_rows(PROG, a.report_from, accuracy_report.CSV_COLUMNS))
+    out_dir = os.path.abspath(a.out)
+    os.makedirs(out_dir, exist_ok=True)
+    missing = accuracy_report.write_report(a, rows, out_dir, preset_rows())
+    print("%s: %s/RESULTS.md from %s (%d of %d rows missing or failed)"
+          % (PROG, out_dir, a.report_from, missing, len(rows)))
+    return 0
+
+
 def main(argv):
     a = parse_args(argv)
     if a.preset:
         print(" ".join("-var %s %s" % (k, v) for k, v in sorted(preset_vars(a.preset).items())))
         return 0
+    if a.report_from:
+        return report_from_csv(a)
     try:
         study = sb.Study("accuracy-cost", a.out, jobs=a.jobs)
     except sb.StudyError as e:
@@ -347,8 +369,7 @@ def main(argv):
         r = results.get(j.key)
         if r is not None:
             r["run_dir"] = os.path.join(study.dir, "runs", j.key)
-    missing = accuracy_report.write(a, jobs, results, study.dir, accuracy_report.PresetRows(
-        PRESETS, PRESET_ORDER, CANDIDATES, tuple(BEREA_OPTIONS)))
+    missing = accuracy_report.write(a, jobs, results, study.dir, preset_rows())
     print("%s: %s/results.csv, RESULTS.md (%d of %d tests missing or failed)"
           % (PROG, study.dir, missing, len(jobs)))
     return 1 if missing and not a.report_only else 0

@@ -16,7 +16,7 @@ import os
 import platform
 import re
 import time
-from typing import Dict, NamedTuple, Optional, Tuple
+from typing import Any, Dict, List, NamedTuple, Optional, Tuple
 
 from softbond import engine as sb
 
@@ -403,6 +403,25 @@ def write(a, jobs, results, out_dir: str, grid: PresetRows) -> int:
     are missing or failed."""
     rows = collect(jobs, results)
     sb.write_csv(os.path.join(out_dir, "results.csv"), rows, CSV_COLUMNS)
+    return write_report(a, rows, out_dir, grid)
+
+
+# stop_reason of a row whose test did not finish (row_of): no result, or LIGGGHTS failed
+# before writing stop.json.
+NOT_DONE = ("not run", "failed")
+
+
+def rows_from_csv(rows: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    """The rows of a results.csv that write() wrote (engine.read_csv) as row_of made them:
+    `done` (not a column) is True unless stop_reason says the test did not run or failed."""
+    for r in rows:
+        r["done"] = r["stop_reason"] not in NOT_DONE
+    return rows
+
+
+def write_report(a, rows: List[Dict[str, Any]], out_dir: str, grid: PresetRows) -> int:
+    """RESULTS.md and the plots of the rows (row_of) in out_dir; returns the number of tests
+    that are missing or failed."""
     knobs = [k for k in a.knobs if any(r["knob"] == k for r in rows)]
     units = {q[0]: q[2] for q in QUANTITIES}
     pngs = []

@@ -2,7 +2,7 @@
 UCS/UTS lower than Ma & Huang's?  One factor at a time, from the quick baseline.
 
   softbond attribution [--seeds N] [--jobs J] [--out DIR] [--only FACTOR,...]
-      [--scale quick|tiny|paper] [--report-only] [--list]
+      [--scale quick|tiny|paper] [--report-only | --report-from CSV] [--list]
 
 Every setting is a uniaxial compression and a direct tension test (Table 1
 parameters, chi = 6.67, tau/sigma = 21.33) on the quick cylinder (D 24 mm, H 48 mm; --scale
@@ -84,6 +84,9 @@ def parse_args(argv):
                    help="an extra setting FACTOR:LABEL:sample|both|ucs|uts:NAME=VALUE[,...] "
                         "(repeatable), e.g. 'genesis:friction 0.3:sample:expand_friction=0.3'")
     p.add_argument("--report-only", action="store_true", help="report finished tests only")
+    p.add_argument("--report-from", metavar="CSV",
+                   help="write DIR/attribution/STUDY.md from this results.csv (e.g. "
+                        "examples/genesis/attribution_results.csv); run nothing")
     p.add_argument("--list", action="store_true", help="list the factors and settings")
     a = p.parse_args(argv)
     if a.seeds < 1:
@@ -210,12 +213,26 @@ COLUMNS = ["factor", "setting", "seed", "young_gpa", "poisson", "ucs_mpa", "uts_
            "ucs_tensile_80", "uts_tensile_80", "ucs_stop", "uts_stop", "wall_s", "cpu_s"]
 
 
+def report_from_csv(a) -> int:
+    """STUDY.md in --out/attribution/ from the results.csv --report-from (row_for rows)."""
+    from softbond import attribution_report
+    rows = sb.report_rows(PROG, a.report_from, COLUMNS)
+    out_dir = os.path.join(os.path.abspath(a.out), "attribution")
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, "STUDY.md"), "w") as f:
+        f.write(attribution_report.report(a, rows, out_dir))
+    print("%s: %s/STUDY.md from %s (%d runs)" % (PROG, out_dir, a.report_from, len(rows)))
+    return 0
+
+
 def main(argv):
     a = parse_args(argv)
     if a.list:
         for s in a.settings:
             print("%-18s %s" % (s["factor"], s["label"]))
         return 0
+    if a.report_from:
+        return report_from_csv(a)
     try:
         study = sb.Study("attribution", os.path.join(a.out, "attribution"), jobs=a.jobs)
     except sb.StudyError as e:

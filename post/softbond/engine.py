@@ -20,7 +20,7 @@ library only: drivers that plot import matplotlib themselves.
 """
 
 import fcntl
-from typing import Any, Dict, Optional
+from typing import Any, Dict, List, Optional
 import hashlib
 from softbond import repo
 import json
@@ -570,6 +570,48 @@ def _cell(v):
     if isinstance(v, float):
         return "%.6g" % v
     return str(v).replace(",", ";")
+
+
+def read_csv(path: str) -> List[Dict[str, Any]]:
+    """The rows of a results.csv written by write_csv, as the dicts it was given: an empty cell
+    is None, an integer literal an int, another number a float (6 significant digits, as
+    written), any other text a string with its commas back (write_csv writes them as ";")."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    if not lines:
+        return []
+    columns = lines[0].split(",")
+    return [dict(zip(columns, (_uncell(c) for c in line.split(",")))) for line in lines[1:]]
+
+
+def report_rows(prog: str, path: str, columns: List[str],
+                option: str = "--report-from") -> List[Dict[str, Any]]:
+    """read_csv of a study's results.csv given by a driver's option; exit 2 naming the option,
+    the file and what is accepted when it cannot be read or lacks one of the columns."""
+    try:
+        rows = read_csv(path)
+    except (OSError, UnicodeDecodeError) as e:
+        fail(prog, "%s %s: %s; accepted: a results.csv of %s" % (
+            option, path, getattr(e, "strerror", None) or str(e), prog))
+    missing = [c for c in columns if rows and c not in rows[0]]
+    if not rows or missing:
+        fail(prog, "%s %s: %s; accepted: a results.csv of %s with the columns %s" % (
+            option, path, "no rows" if not rows else "no column " + missing[0], prog,
+            ",".join(columns)))
+    return rows
+
+
+def _uncell(text: str) -> Any:
+    if text == "":
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return float(text)
+    except ValueError:
+        return text.replace(";", ",")
 
 
 def mean_spread(values):

@@ -2,7 +2,7 @@
 
   examples/envelope/run [--study envelope|series|all] [--scale tiny|quick|paper]
       [--seeds N] [--jobs J] [--material FILE ...] [--confining LIST] [--extension LIST]
-      [--out DIR] [--report-only]
+      [--out DIR] [--report-only | --report-from CSV]
 
 envelope: for each material (--material FILE or table1; default: Table 1 and
 examples/calibrate/berea-quick.in),
@@ -65,6 +65,9 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     p.add_argument("--out", default=os.path.join(sb.REPO, "out", "envelope"),
                    help="output directory (out/envelope)")
     p.add_argument("--report-only", action="store_true", help="write the outputs, run nothing")
+    p.add_argument("--report-from", metavar="CSV",
+                   help="write DIR/REPORT.md and the fit plots from this results.csv (e.g. the "
+                        "committed rows) instead of the run directories; run nothing")
     a = p.parse_args(argv)
     check_args(a)
     return a
@@ -230,9 +233,10 @@ def results_by_envelope(jobs: Sequence[sb.Job], results: Dict[str, Optional[Resu
     return out
 
 
-def envelope_fits(results: Sequence[Result]) -> Dict[str, Any]:
-    """Points, the pooled fits and the fits per seed of one envelope's results."""
-    points = [p for p in (point_of(r) for r in results) if p is not None]
+def envelope_fits(points: Sequence[env.Point]) -> Dict[str, Any]:
+    """Points, the pooled fits and the fits per seed of one envelope's points (point_of of
+    its results, in the order of its tests)."""
+    points = list(points)
     uts = [-p.sigma3_pa for p in points if p.test == "uts"]
     uts_pa = sum(uts) / len(uts) if uts else None
     pooled = fit_envelope(points, uts_pa)
@@ -497,19 +501,39 @@ def plot_modes(name: str, results: Sequence[Result], run_dir_of: Callable[[Resul
     return spl.save(fig, path)
 
 
+def picture_tests(name: str, rows: Sequence[Dict[str, Any]]) -> List[Tuple[str, int]]:
+    """(tag, index into rows) of the tests pictured for envelope name, from results.csv rows:
+    the seed-1 triaxial tests with a strength at the lowest (low) and highest (high) sigma3."""
+    tri = sorted((k for k, r in enumerate(rows) if r["envelope"] == name
+                  and r["test"] == "triaxial" and r["seed"] == 1 and r["sigma1_mpa"] is not None),
+                 key=lambda k: rows[k]["stress_mpa"])
+    return [("low", tri[0]), ("high", tri[-1])] if len(tri) >= 2 else []
+
+
+def picture_name(name: str, tag: str) -> str:
+    """The file name of the crack picture of envelope name at tag (low | high)."""
+    return "cracks_%s_%s.png" % (name, tag)
+
+
 def render_pictures(name: str, results: Sequence[Result], run_dir_of: Callable[[Result], str],
                     out_dir: str) -> List[Tuple[str, float, str]]:
     """ParaView pictures of the cracks at 80 % post-peak, lowest and highest sigma3 (seed 1)."""
-    tri = sorted((r for r in results if r["point"]["test"] == "triaxial"
-                  and r["point"]["seed"] == 1 and sb.strength_mpa(r) is not None),
-                 key=lambda r: r["point"]["stress_mpa"])
     made = []
-    for tag, r in (("low", tri[0]), ("high", tri[-1])) if len(tri) >= 2 else ():
-        png = os.path.join(out_dir, "cracks_%s_%s.png" % (name, tag))
-        cmd = [os.path.join(sb.REPO, "post", "render-cracks"), run_dir_of(r), png, "--at", "80"]
+    for tag, k in picture_tests(name, [test_row(r) for r in results]):
+        png = os.path.join(out_dir, picture_name(name, tag))
+        cmd = [os.path.join(sb.REPO, "post", "render-cracks"), run_dir_of(results[k]), png,
+               "--at", "80"]
         if subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
-            made.append((tag, r["point"]["stress_mpa"], os.path.basename(png)))
+            made.append((tag, results[k]["point"]["stress_mpa"], picture_name(name, tag)))
     return made
+
+
+def pictures_of_rows(names: Sequence[str], rows: Sequence[Dict[str, Any]]
+                     ) -> Dict[str, List[Tuple[str, float, str]]]:
+    """The pictures render_pictures makes for these results.csv rows, as the report lists
+    them (not made here: they need the run directories)."""
+    return {name: [(tag, rows[k]["stress_mpa"], picture_name(name, tag))
+                   for tag, k in picture_tests(name, rows)] for name in names}
 
 
 # ----------------------------------------------------------------------------
@@ -597,25 +621,74 @@ def write_outputs(a: argparse.Namespace, study: sb.Study, jobs: Sequence[sb.Job]
     run_dir_of = lambda r: os.path.join(study.dir, "runs", r["key"])  # noqa: E731
     rows = [test_row(r) for name in by_env for r in by_env[name]]
     sb.write_csv(os.path.join(study.dir, "results.csv"), rows, ROW_COLUMNS)
-    fits = {name: envelope_fits(res) for name, res in by_env.items()}
+    fits = {name: envelope_fits(p for p in map(point_of, res) if p is not None)
+            for name, res in by_env.items()}
     fit_rows = [fit_row(n, f) for n, f in fits.items()]
     sb.write_csv(os.path.join(study.dir, "fits.csv"), fit_rows, FIT_COLUMNS)
     pictures = {}
     for name, f in fits.items():
-        if len(f["points"]) >= 2:
-            plot_envelope(name, f, os.path.join(study.dir, "envelope_%s.png" % name))
-            plot_mohr(name, f, os.path.join(study.dir, "mohr_%s.png" % name))
+        plot_fits(name, f, study.dir)
         plot_modes(name, by_env[name], run_dir_of, os.path.join(study.dir, "modes_%s.png" % name))
         pictures[name] = render_pictures(name, by_env[name], run_dir_of, study.dir)
-    text = report(a, fit_rows, fits, claims(fits), pictures, rows)
-    with open(os.path.join(study.dir, "REPORT.md"), "w") as f:
+    write_report(study.dir, report(a, fit_rows, fits, claims(fits), pictures, rows))
+    return rows
+
+
+def plot_fits(name: str, f: Dict[str, Any], out_dir: str) -> None:
+    """The sigma1-sigma3 and Mohr plots of one envelope with two points or more."""
+    if len(f["points"]) >= 2:
+        plot_envelope(name, f, os.path.join(out_dir, "envelope_%s.png" % name))
+        plot_mohr(name, f, os.path.join(out_dir, "mohr_%s.png" % name))
+
+
+def write_report(out_dir: str, text: str) -> None:
+    """REPORT.md in out_dir, atomically."""
+    tmp = os.path.join(out_dir, "REPORT.md.tmp")
+    with open(tmp, "w") as f:
         f.write(text)
+    os.replace(tmp, os.path.join(out_dir, "REPORT.md"))
+
+
+TESTS_WITH_POINTS = ("triaxial", "extension", "uts")
+
+
+def points_of_rows(rows: Sequence[Dict[str, Any]]) -> Dict[str, List[env.Point]]:
+    """{envelope: [point_of of each test, in row order]} from results.csv rows (test_row):
+    every envelope of the rows, with or without points."""
+    out = {}
+    for r in rows:
+        pts = out.setdefault(r["envelope"], [])
+        if r["test"] in TESTS_WITH_POINTS and r["sigma1_mpa"] is not None:
+            pts.append(env.Point(r["sigma3_mpa"] * MPA, r["sigma1_mpa"] * MPA, r["test"],
+                                 r["seed"]))
+    return out
+
+
+def report_from_csv(a: argparse.Namespace, path: str, out_dir: str) -> List[Dict[str, Any]]:
+    """REPORT.md and the fit plots in out_dir from a results.csv (test_row rows), without the
+    run directories: the envelopes are fitted again from the rows' points, the crack pictures
+    are listed as the study renders them (render_pictures) and the crack-mode plots, which
+    need the cracks, are not made.  fits.csv is not rewritten: the rows hold 6 significant
+    digits, so a fit of them matches the study's to about 5."""
+    rows = sb.report_rows(PROG, path, ROW_COLUMNS)
+    fits = {name: envelope_fits(points) for name, points in points_of_rows(rows).items()}
+    fit_rows = [fit_row(n, f) for n, f in fits.items()]
+    os.makedirs(out_dir, exist_ok=True)
+    for name, f in fits.items():
+        plot_fits(name, f, out_dir)
+    write_report(out_dir, report(a, fit_rows, fits, claims(fits),
+                                 pictures_of_rows(list(fits), rows), rows))
     return rows
 
 
 def main(argv: Optional[Sequence[str]]) -> int:
     """Exit code of softbond envelope: 1 when tests are missing after a run, else 0."""
     a = parse_args(argv)
+    if a.report_from:
+        rows = report_from_csv(a, a.report_from, os.path.abspath(a.out))
+        print("%s: %s/REPORT.md from %s (%d tests)" % (PROG, os.path.abspath(a.out),
+                                                       a.report_from, len(rows)))
+        return 0
     try:
         study = sb.Study("envelope", a.out, jobs=a.jobs)
     except sb.StudyError as e:

@@ -2,7 +2,7 @@
 
   examples/reproduce/run --study table3|fig6|fig11|all [--scale quick|paper|tiny]
       [--seeds N] [--jobs J] [--out DIR] [--material FILE] [--chi LIST] [--varpi LIST]
-      [--report-only]
+      [--report-only | --report-from CSV]
 
 Every point is a uniaxial compression and a direct tension test (examples/lab/in.ucs,
 in.uts) on a sample made once per genesis seed and scale.  The runs go through the
@@ -48,6 +48,9 @@ def parse_args(argv):
                    "(inf = shearFailure off)")
     p.add_argument("--report-only", action="store_true",
                    help="write the reports from the finished tests, run nothing")
+    p.add_argument("--report-from", metavar="CSV",
+                   help="write DIR/STUDY/REPORT.md and its plots from this results.csv (e.g. a study's committed "
+                        "rows) instead of the run directories; run nothing")
     a = p.parse_args(argv)
     check_args(a)
     return a
@@ -71,6 +74,9 @@ def check_args(a):
     if a.study not in STUDIES + ("all",):
         sb.fail(PROG, "--study %s is not accepted; accepted: %s | all"
                 % (a.study, " | ".join(STUDIES)))
+    if a.report_from and a.study == "all":
+        sb.fail(PROG, "--study all is not accepted with --report-from (one study's "
+                "results.csv); accepted: %s" % " | ".join(STUDIES))
     if a.scale not in sb.SCALES:
         sb.fail(PROG, "--scale %s is not accepted; accepted: %s" % (a.scale, " | ".join(sb.SCALES)))
     if a.seeds < 1:
@@ -203,8 +209,23 @@ def write_report(study, a, rows, pv, out_dir, wall_total):
     os.replace(tmp, os.path.join(out_dir, "REPORT.md"))
 
 
+def report_from_csv(a) -> int:
+    """REPORT.md and the plots of the one study --study in --out/STUDY/ from the results.csv
+    --report-from (rows_for rows); the Fig. 10 rose plots, which need the cracks, are listed
+    as the study makes them (reproduce_report.rose_plots), not made."""
+    rows = sb.report_rows(PROG, a.report_from, COLUMNS)
+    out_dir = os.path.join(os.path.abspath(a.out), a.study)
+    os.makedirs(out_dir, exist_ok=True)
+    write_report(a.study, a, rows, paper.paper_values(), out_dir,
+                 sum(r["wall_s"] or 0.0 for r in rows))
+    print("%s: %s/REPORT.md from %s (%d points)" % (PROG, out_dir, a.report_from, len(rows)))
+    return 0
+
+
 def main(argv):
     a = parse_args(argv)
+    if a.report_from:
+        return report_from_csv(a)
     try:
         study = sb.Study("reproduce", a.out, jobs=a.jobs)
     except sb.StudyError as e:

@@ -386,19 +386,37 @@ def crack_dips(run_dir, step_limit):
     return dips
 
 
+ROSE_CHI, ROSE_VARPI = 6.67, (3.33, 0.33)
+
+
+def rose_name(varpi: float) -> str:
+    """The file name of the Fig. 10 rose plot at varpi."""
+    return "rose_dip_varpi_%g.png" % varpi
+
+
+def rose_names_of_rows(rows: List[dict]) -> List[str]:
+    """The rose plots rose_plots makes for these rows (results.csv): one per varpi whose
+    seed-1 direct tension test at chi = 6.67 ran."""
+    return [rose_name(w) for w in ROSE_VARPI
+            if any(r["chi"] == ROSE_CHI and r["varpi"] == w and r["seed"] == 1
+                   and r["uts_stop"] != "missing" for r in rows)]
+
+
 def rose_plots(rows, out_dir, a):
-    """Fig. 10: crack-normal dip in direct tension at chi = 6.67, varpi = 3.33 and 0.33."""
-    import json
+    """Fig. 10: crack-normal dip in direct tension at chi = 6.67, varpi = 3.33 and 0.33 (with
+    --report-from: the names of the plots the study makes for these rows, not made here)."""
+    if getattr(a, "report_from", None):
+        return rose_names_of_rows(rows)
     plt = _plt()
     runs = os.path.join(os.path.dirname(out_dir), "runs")
     out = []
-    for w in (3.33, 0.33):
+    for w in ROSE_VARPI:
         found = None
         for d in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
             if not d.startswith("uts-"):
                 continue
             res = sb.read_json(os.path.join(runs, d, "result.json"))
-            if res and res["point"].get("chi") == 6.67 and res["point"].get("varpi") == w \
+            if res and res["point"].get("chi") == ROSE_CHI and res["point"].get("varpi") == w \
                     and res["point"].get("seed") == 1 and res["identity"]["sample"]["size"] == \
                     sb.SCALES[a.scale]:
                 found = (os.path.join(runs, d), res)
@@ -427,7 +445,7 @@ def rose_plots(rows, out_dir, a):
         ax2.legend(fontsize=8)
         fig.suptitle("Fig. 10: direct tension, χ = 6.67, ϖ = %g, seed 1, 80 %% post-peak" % w)
         fig.tight_layout()
-        name = "rose_dip_varpi_%g.png" % w
+        name = rose_name(w)
         fig.savefig(os.path.join(out_dir, name))
         plt.close(fig)
         out.append(name)

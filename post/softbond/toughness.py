@@ -2,7 +2,8 @@
 
   examples/toughness/run [--tests scb,beam] [--scale quick|tiny] [--sizes small,large]
       [--seeds N] [--jobs J]
-      [--material FILE|table1 ...] [--notch A] [--out DIR] [--report-only]
+      [--material FILE|table1 ...] [--notch A] [--out DIR]
+      [--report-only | --report-from CSV [--envelope-results CSV]]
 
 For each material (default: Table 1 and examples/calibrate/berea-quick.in), specimen size
 and genesis seed: the ISRM semi-circular bend test (examples/lab/in.scb, half discs of
@@ -51,6 +52,12 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     p.add_argument("--out", default=os.path.join(sb.REPO, "out", "toughness"),
                    help="output directory (out/toughness)")
     p.add_argument("--report-only", action="store_true", help="write the outputs, run nothing")
+    p.add_argument("--report-from", metavar="CSV",
+                   help="write REPORT.md into --out from this results.csv (a study's committed "
+                        "rows), without the run directories; run nothing")
+    p.add_argument("--envelope-results", metavar="CSV",
+                   help="the envelope study's results.csv, for Irwin's length "
+                        "(default: envelope/results.csv beside --out)")
     a = p.parse_args(argv)
     check_args(a)
     return a
@@ -200,16 +207,26 @@ def size_effect(groups: Dict[Tuple[str, str, str], List[Dict[str, Any]]]) -> Lis
     return out
 
 
+def pictured(row: Dict[str, Any]) -> bool:
+    """Whether the study renders the crack path of a results.csv row's test: seed 1, stopped
+    past its peak (no failure reason)."""
+    return row["seed"] == 1 and row["reason"] is None
+
+
+def picture_name(row: Dict[str, Any]) -> str:
+    """The file name of the crack picture of a results.csv row's test."""
+    return "cracks_%s_%s_%s.png" % (row["material"], row["test"], row["size"])
+
+
 def pictures(a: argparse.Namespace, study: sb.Study, jobs: Sequence[sb.Job],
              results: Dict[str, Optional[Dict[str, Any]]]) -> List[str]:
     """Render the crack path of each seed-1 test; return the PNG names made."""
     made = []
     for j in jobs:
         res = results.get(j.key)
-        if j.point["seed"] != 1 or not res or not sb.reached_post_peak(res):
+        if not res or not pictured(row_of(j, res)):
             continue
-        png = os.path.join(study.dir, "cracks_%s_%s_%s.png" % (j.point["material"], j.test,
-                                                               j.point["size"]))
+        png = os.path.join(study.dir, picture_name(row_of(j, res)))
         cmd = [os.path.join(sb.REPO, "post", "render-cracks"),
                os.path.join(study.dir, "runs", j.key), png, "--at", "stop", "--view", "front",
                "--no-outline"]  # looking along the disc axis / the beam thickness (y)
@@ -241,9 +258,29 @@ def report(a: argparse.Namespace, rows: Sequence[Dict[str, Any]], uts: Dict[str,
     return "\n".join(lines) + "\n"
 
 
+def envelope_results(a: argparse.Namespace) -> str:
+    """The envelope study's results.csv that Irwin's length takes the UTS from."""
+    return a.envelope_results or os.path.join(os.path.dirname(os.path.abspath(a.out)),
+                                              "envelope", "results.csv")
+
+
+def report_from_csv(a: argparse.Namespace) -> int:
+    """REPORT.md in --out from the results.csv --report-from; the crack pictures are listed as
+    the study renders them (pictures), not made: they need the run directories."""
+    rows = sb.report_rows(PROG, a.report_from, COLUMNS)
+    os.makedirs(a.out, exist_ok=True)
+    made = [picture_name(r) for r in rows if pictured(r)]
+    with open(os.path.join(a.out, "REPORT.md"), "w") as f:
+        f.write(report(a, rows, envelope_uts(envelope_results(a)), made))
+    print("%s: %s/REPORT.md from %s (%d tests)" % (PROG, a.out, a.report_from, len(rows)))
+    return 0
+
+
 def main(argv: Optional[Sequence[str]]) -> int:
     """Exit code of softbond toughness: 1 when tests are missing after a run, else 0."""
     a = parse_args(argv)
+    if a.report_from:
+        return report_from_csv(a)
     try:
         study = sb.Study("toughness", a.out, jobs=a.jobs)
     except sb.StudyError as e:
@@ -253,7 +290,7 @@ def main(argv: Optional[Sequence[str]]) -> int:
                else study.run(jobs, describe))
     rows = [row_of(j, results[j.key]) for j in jobs if results.get(j.key)]
     sb.write_csv(os.path.join(study.dir, "results.csv"), rows, COLUMNS)
-    uts = envelope_uts(os.path.join(os.path.dirname(study.dir), "envelope", "results.csv"))
+    uts = envelope_uts(envelope_results(a))
     with open(os.path.join(study.dir, "REPORT.md"), "w") as f:
         f.write(report(a, rows, uts, pictures(a, study, jobs, results)))
     missing = sum(1 for j in jobs if not results.get(j.key))

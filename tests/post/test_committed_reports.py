@@ -141,14 +141,6 @@ def made_at(line: int, date: str) -> Changed:
 
 REPRODUCE = "examples/reproduce/results"
 
-# The text the committed paper-size Table 3 report has where the code now writes
-# reproduce_report.WHY_FACTOR.
-OLD_WHY_FACTOR = (" The factor is the same with brittle bonds, at both specimen sizes and after "
-                  "calibration; what sets it (bending in Eq. 1, platen friction, the bonded "
-                  "coordination) was measured in examples/genesis/STUDY.md, summarised in "
-                  "examples/reproduce/results/README.md.")
-
-
 class ReproduceReports(CommittedReport):
     def reproduce(self, study_dir: str, expected: Sequence):
         report = os.path.join(REPRODUCE, study_dir, "REPORT.md")
@@ -170,12 +162,8 @@ class ReproduceReports(CommittedReport):
     def test_calibrated_table3_regenerates_but_for_its_date(self):
         self.reproduce("quick-calibrated/table3", [made_at(3, "2026-12-15 20:15")])
 
-    def test_paper_table3_regenerates_but_for_its_date_and_the_factor_sentence(self):
-        self.reproduce("paper/table3", [
-            made_at(3, "2026-12-15 20:08"),
-            Changed(23, OLD_WHY_FACTOR, literal(reproduce_report.WHY_FACTOR),
-                    "CODE: the sentence on what sets the factor ours/paper was rewritten "
-                    "after this report was written")])
+    def test_paper_table3_regenerates_but_for_its_date(self):
+        self.reproduce("paper/table3", [made_at(3, "2026-12-15 20:08")])
 
 
 class AccuracyCostReport(CommittedReport):
@@ -185,9 +173,6 @@ class AccuracyCostReport(CommittedReport):
                                "", "RESULTS.md")
         digits = "DIGITS: an error of nearly equal values, from 6-digit CSV cells"
         self.assertRegenerates(report, text, [
-            Changed(3, "`bin/softbond accuracy-cost --quick`",
-                    literal("`examples/accuracy-cost/run --quick`"),
-                    "CODE: the committed report was edited to name bin/softbond"),
             Changed(3, "on 2026-12-15 14:20 UTC", r"on %s UTC" % DATE, "CLOCK"),
             Changed(3, "(commit c979c9f)", r"\(commit [^)]*\)",
                     "MACHINE: the commit the report is written at"),
@@ -214,17 +199,12 @@ class AccuracyCostReport(CommittedReport):
 
 
 class AttributionReport(CommittedReport):
-    def test_study_regenerates_but_for_date_command_name_and_two_half_ranges(self):
+    def test_study_regenerates_but_for_its_date_and_two_half_ranges(self):
         report = "examples/genesis/STUDY.md"
         text = self.regenerate(attribution, report, "examples/genesis/attribution_results.csv",
                                "attribution", "STUDY.md")
         digits = "DIGITS: the half range of two nearly equal 6-digit values"
         self.assertRegenerates(report, text, [
-            Changed(3, "`bin/softbond attribution --report-only` from the runs of "
-                       "`bin/softbond attribution`",
-                    literal("`examples/genesis/attribution --report-only` from the runs of "
-                            "`examples/genesis/attribution`"),
-                    "CODE: the committed report was edited to name bin/softbond"),
             Changed(3, "(2026-12-15 17:54 UTC;", r"\(%s UTC;" % DATE, "CLOCK"),
             Changed(152, "| 0.172 ± 0.00062 |", literal("| 0.172 ± 0.00063 |"),
                     digits + " (bending fraction UCS, gap 4e-2 and beta 0.5)"),

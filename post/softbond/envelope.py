@@ -360,14 +360,29 @@ def claim_cutoff(fits: Dict[str, Dict[str, Any]], name: str = "table1") -> Tuple
 
 
 def claim_phi(fits: Dict[str, Dict[str, Any]], name: str = "table1") -> Tuple[str, str]:
-    """(verdict, measured) of the claim phi = 35-36 deg on Table 1."""
-    phi = mc_value(fits, name, "phi_deg")
+    """(verdict, measured) of the claim phi = 35-36 deg on Table 1: over the series' sigma3
+    range (its Table 1 member, the range the other phi claims compare) when it ran, with the
+    phi over the whole envelope beside it (the envelope curves, so phi falls with the range)."""
+    member = series_name(sb.TABLE1["chi"], TABLE1_VARPI)
+    main = member if mc_value(fits, member, "phi_deg") is not None else name
+    phi = mc_value(fits, main, "phi_deg")
     if phi is None:
         return "not run", "no Mohr-Coulomb fit of %s" % name
     lo, hi = PHI_PAPER_DEG
     ok = lo - PHI_MARGIN_DEG <= phi <= hi + PHI_MARGIN_DEG
-    return ("agrees" if ok else "differs"), "phi = %.1f deg (paper %g-%g deg, band +-%g deg)" % (
-        phi, lo, hi, PHI_MARGIN_DEG)
+    text = "phi = %.1f deg (paper %g-%g deg, band +-%g deg)" % (phi, lo, hi, PHI_MARGIN_DEG)
+    whole = mc_value(fits, name, "phi_deg")
+    if main != name and whole is not None:
+        text = ("phi = %.1f deg over sigma3 %g-%g MPa (paper %g-%g deg, band +-%g deg); "
+                "%.1f deg over the %s envelope's sigma3 up to %g MPa"
+                % (phi, SERIES["confining"][0], SERIES["confining"][-1], lo, hi,
+                   PHI_MARGIN_DEG, whole, name, max_confining_mpa(fits[name])))
+    return ("agrees" if ok else "differs"), text
+
+
+def max_confining_mpa(fit: Dict[str, Any]) -> float:
+    """The highest sigma3 of an envelope's triaxial points [MPa]."""
+    return max((p.sigma3_pa / MPA for p in fit["points"] if p.test == "triaxial"), default=0.0)
 
 
 def claim_phi_chi0(fits: Dict[str, Dict[str, Any]]) -> Tuple[str, str]:

@@ -17,7 +17,7 @@ direct tension (-UTS, 0).
 """
 
 import math
-from typing import Callable, Dict, List, NamedTuple, Optional, Sequence
+from typing import Callable, Dict, List, NamedTuple, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -94,21 +94,28 @@ def _cutoff_points(points: Sequence[Point], start_pa: float) -> List[int]:
 def cutoff_end_sigma1(points: Sequence[Point], cutoff_pa: float) -> Optional[float]:
     """The sigma1 [Pa] where the tension points leave the cut-off: along rising sigma1, where
     -sigma3 first falls below (1 - CUTOFF_TOLERANCE) T, interpolated linearly between the last
-    point on the cut-off and the first one off it; None when no tension point with sigma1 > 0
-    leaves it."""
+    sigma1 on the cut-off and the first one off it; None when no tension point with sigma1 > 0
+    leaves it.  Points at the same sigma1 (tests of several seeds) count by their mean sigma3."""
     level = (1.0 - CUTOFF_TOLERANCE) * cutoff_pa
-    ext = sorted((p for p in points if p.sigma1_pa > 0.0 and p.sigma3_pa < 0.0 or
-                  p.test == "extension"), key=lambda p: p.sigma1_pa)
     last = None
-    for p in ext:
-        if -p.sigma3_pa >= level:
-            last = p
+    for sigma1, sigma3 in _mean_sigma3_along_sigma1(points):
+        if -sigma3 >= level:
+            last = (sigma1, sigma3)
             continue
         if last is None:
-            return p.sigma1_pa
-        t = (-last.sigma3_pa - level) / (-last.sigma3_pa + p.sigma3_pa)
-        return last.sigma1_pa + t * (p.sigma1_pa - last.sigma1_pa)
+            return sigma1
+        t = (-last[1] - level) / (-last[1] + sigma3)
+        return last[0] + t * (sigma1 - last[0])
     return None
+
+
+def _mean_sigma3_along_sigma1(points: Sequence[Point]) -> List[Tuple[float, float]]:
+    """(sigma1, mean sigma3) of the tension and extension points, by rising sigma1 [Pa]."""
+    groups: Dict[float, List[float]] = {}
+    for p in points:
+        if p.sigma1_pa > 0.0 and p.sigma3_pa < 0.0 or p.test == "extension":
+            groups.setdefault(p.sigma1_pa, []).append(p.sigma3_pa)
+    return [(s1, sum(v) / len(v)) for s1, v in sorted(groups.items())]
 
 
 def _tension_estimate(points: Sequence[Point]) -> float:

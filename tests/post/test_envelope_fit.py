@@ -100,6 +100,17 @@ class MohrCoulombWithCutoff(unittest.TestCase):
             self.assertAlmostEqual(fit["cutoff_pa"] / (7.5 * MPA), 1.0, delta=0.2)
             self.assertGreater(fit["phi_se_deg"], 0.0)
 
+    def test_two_seeds_leave_the_cutoff_where_their_mean_does(self):
+        # seeds at the same lateral stresses: on the cut-off (T = 7.5 MPa) at 10 MPa, at 20 MPa
+        # one seed on it (-7.0) and one off it (-5.9); their mean -6.45 is above 0.85 T =
+        # 6.375, at 40 MPa both are off (mean -3.4): the end lies between 20 and 40 MPa
+        pts = [Point(-7.4e6, 10e6, "extension", 1), Point(-7.5e6, 10e6, "extension", 2),
+               Point(-7.0e6, 20e6, "extension", 1), Point(-5.9e6, 20e6, "extension", 2),
+               Point(-3.9e6, 40e6, "extension", 1), Point(-2.9e6, 40e6, "extension", 2)]
+        t = (6.45e6 - 6.375e6) / (6.45e6 - 3.4e6)
+        end = env.cutoff_end_sigma1(pts, 7.5e6)
+        self.assertAlmostEqual(end, 20e6 + t * 20e6, delta=1e-6)  # exact arithmetic, Pa
+
     def test_without_tension_points_the_cutoff_is_the_given_uts(self):
         pts = [p for p in mohr_coulomb_points(70 * MPA, 35.0, 7.5 * MPA, self.SIGMA3, [])
                if p.sigma3_pa >= 0]

@@ -401,8 +401,14 @@ def claim_increasing(fits: Dict[str, Dict[str, Any]], names: Sequence[str], key:
     if any(v is None for v in values):
         return "not run", "needs the series envelopes %s" % ", ".join(names)
     rising = all(x < y for x, y in zip(values, values[1:]))
-    return ("agrees" if rising else "differs"), "%s = %s along %s" % (
-        key, ", ".join("%.3g" % v for v in values), what)
+    return ("agrees" if rising else "differs"), "%s = %s along %s (± the sd over seeds)" % (
+        key, ", ".join(with_seed_sd(v, fits[n], key) for v, n in zip(values, names)), what)
+
+
+def with_seed_sd(value: float, fit: Dict[str, Any], key: str) -> str:
+    """A pooled Mohr-Coulomb value with the standard deviation of its per-seed values."""
+    sd = (fit["spread"].get(("mc", key)) or (None, None))[1]
+    return "%.3g" % value + (" ± %.2g" % sd if sd is not None else "")
 
 
 def claims(fits: Dict[str, Dict[str, Any]]) -> List[Tuple[str, Tuple[str, str]]]:

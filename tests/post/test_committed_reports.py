@@ -213,21 +213,43 @@ class AttributionReport(CommittedReport):
         ])
 
 
+def last_digit_unit(token: str) -> float:
+    """One unit in the last printed digit of a number as the report prints it (%.3g)."""
+    mantissa = token.lower().split("e")[0].lstrip("+-")
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    exponent = int(token.lower().split("e")[1]) if "e" in token.lower() else 0
+    return 10.0 ** (exponent - decimals)
+
+
 class EnvelopeReport(CommittedReport):
-    def test_report_regenerates_but_for_its_header_claims_and_one_residual(self):
+    def assertResidualsAgree(self, regenerated: str, committed: str):
+        """A residual line: the same words, and each number within one unit of its last
+        printed digit or 0.002 MPa: the CSV holds the stresses (up to 400 MPa) to 6 digits, so
+        each is rounded by up to 0.0005 MPa, and a fit of them moves a residual by a few of
+        those (measured: at most 0.001 MPa)."""
+        words = re.split(r"([-+]?\d[\d.]*(?:e[-+]?\d+)?|[-+]?nan)", committed)
+        again = re.split(r"([-+]?\d[\d.]*(?:e[-+]?\d+)?|[-+]?nan)", regenerated)
+        self.assertEqual(words[0::2], again[0::2], committed)
+        for old, new in zip(words[1::2], again[1::2]):
+            if "nan" in old:
+                self.assertEqual(old, new)
+                continue
+            self.assertAlmostEqual(float(new), float(old), delta=max(1.001 * last_digit_unit(old), 0.002),
+                                   msg=committed)
+
+    def test_report_regenerates_but_for_the_last_digit_of_residuals(self):
         report = "examples/envelope/results/REPORT.md"
         text = self.regenerate(envelope, report, "examples/envelope/results/results.csv", "",
                                "REPORT.md")
-        self.assertRegenerates(report, text, [
-            Changed(3, "`examples/envelope/run --study", literal("`softbond envelope --study"),
-                    "CODE: the command is now named softbond envelope"),
-            Changed(3, "`post/softbond_envelope.py`", literal("`post/softbond/envelope_fit.py`"),
-                    "CODE: the fits' module moved"),
-            Dropped(18, 19, "CODE: the series has no chi = 0 varpi claims any more"),
-            Dropped(22, 23, "CODE: the series has no chi = 20 varpi claims any more"),
-            Changed(34, "σ3 -5.9 +0.0786;", literal("σ3 -5.9 +0.0788;"),
-                    "DIGITS: a Hoek-Brown residual near 0, of a fit of the 6-digit points"),
-        ])
+        with open(os.path.join(REPO, report)) as f:
+            committed = f.read().splitlines()
+        lines = text.splitlines()
+        self.assertEqual(len(lines), len(committed))
+        for line, old in zip(lines, committed):
+            if old.startswith("- ") and "residuals (MPa):" in old:
+                self.assertResidualsAgree(line, old)
+            else:
+                self.assertEqual(line, old)
 
 
 class ToughnessReport(CommittedReport):

@@ -356,15 +356,9 @@ def main(argv):
         return 0
     if a.report_from:
         return report_from_csv(a)
-    try:
-        study = sb.Study("accuracy-cost", a.out, jobs=a.jobs)
-    except sb.StudyError as e:
-        sb.fail(PROG, str(e))
+    study = sb.open_study(PROG, "accuracy-cost", a.out, a.jobs)
     jobs = jobs_for(a)
-    if a.report_only:
-        results = {j.key: study.result(j) for j in jobs}
-    else:
-        results = study.run(jobs, describe)
+    results = sb.results_of(study, jobs, a.report_only, describe)
     for j in jobs:
         r = results.get(j.key)
         if r is not None:

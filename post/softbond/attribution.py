@@ -233,13 +233,9 @@ def main(argv):
         return 0
     if a.report_from:
         return report_from_csv(a)
-    try:
-        study = sb.Study("attribution", os.path.join(a.out, "attribution"), jobs=a.jobs)
-    except sb.StudyError as e:
-        sb.fail(PROG, str(e))
+    study = sb.open_study(PROG, "attribution", os.path.join(a.out, "attribution"), a.jobs)
     jobs = jobs_for(a)
-    results = {j.key: study.result(j) for j in jobs} if a.report_only else \
-        study.run(jobs, describe)
+    results = sb.results_of(study, jobs, a.report_only, describe)
     by_label = {s["label"]: s for s in a.settings}
     pairs = {}
     for j in jobs:

@@ -483,6 +483,22 @@ class Study:
         return fmt_hms(total / self.workers)
 
 
+def open_study(prog: str, name: str, out_dir: str, jobs: Optional[int]) -> "Study":
+    """The Study of a driver; a wrong argument stops the driver naming it (exit 2)."""
+    try:
+        return Study(name, out_dir, jobs=jobs)
+    except StudyError as e:
+        fail(prog, str(e))
+
+
+def results_of(study: "Study", jobs: list, report_only: bool, describe=None) -> dict:
+    """{key: result} of the jobs: the finished ones only with report_only, else after
+    running every job without a result."""
+    if report_only:
+        return {j.key: study.result(j) for j in jobs}
+    return study.run(jobs, describe)
+
+
 def _mean(values):
     return sum(values) / len(values) if values else None
 

@@ -710,13 +710,9 @@ def main(argv: Optional[Sequence[str]]) -> int:
         print("%s: %s/REPORT.md from %s (%d tests)" % (PROG, os.path.abspath(a.out),
                                                        a.report_from, len(rows)))
         return 0
-    try:
-        study = sb.Study("envelope", a.out, jobs=a.jobs)
-    except sb.StudyError as e:
-        sb.fail(PROG, str(e))
+    study = sb.open_study(PROG, "envelope", a.out, a.jobs)
     jobs = jobs_for(a)
-    results = ({j.key: study.result(j) for j in jobs} if a.report_only
-               else study.run(jobs, describe))
+    results = sb.results_of(study, jobs, a.report_only, describe)
     rows = write_outputs(a, study, jobs, results)
     missing = sum(1 for j in jobs if not results.get(j.key))
     print("%s: %s/REPORT.md, results.csv, fits.csv (%d tests, %d missing)"

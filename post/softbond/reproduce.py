@@ -226,15 +226,9 @@ def main(argv):
     a = parse_args(argv)
     if a.report_from:
         return report_from_csv(a)
-    try:
-        study = sb.Study("reproduce", a.out, jobs=a.jobs)
-    except sb.StudyError as e:
-        sb.fail(PROG, str(e))
+    study = sb.open_study(PROG, "reproduce", a.out, a.jobs)
     jobs = jobs_for(a)
-    if a.report_only:
-        results = {j.key: study.result(j) for j in jobs}
-    else:
-        results = study.run(jobs, describe)
+    results = sb.results_of(study, jobs, a.report_only, describe)
     pv = paper.paper_values()
     failed = 0
     for s in a.studies:

@@ -281,13 +281,9 @@ def main(argv: Optional[Sequence[str]]) -> int:
     a = parse_args(argv)
     if a.report_from:
         return report_from_csv(a)
-    try:
-        study = sb.Study("toughness", a.out, jobs=a.jobs)
-    except sb.StudyError as e:
-        sb.fail(PROG, str(e))
+    study = sb.open_study(PROG, "toughness", a.out, a.jobs)
     jobs = jobs_for(a)
-    results = ({j.key: study.result(j) for j in jobs} if a.report_only
-               else study.run(jobs, describe))
+    results = sb.results_of(study, jobs, a.report_only, describe)
     rows = [row_of(j, results[j.key]) for j in jobs if results.get(j.key)]
     sb.write_csv(os.path.join(study.dir, "results.csv"), rows, COLUMNS)
     uts = envelope_uts(envelope_results(a))

@@ -45,7 +45,7 @@ PEAK_NAME = {"ucs": "UCS", "uts": "UTS", "triaxial": "peak deviator",
 
 def progress(message: str) -> None:
     """Print message to stderr after the command's name."""
-    print(f"analyze-run: {message}", file=sys.stderr, flush=True)
+    print(f"softbond analyze: {message}", file=sys.stderr, flush=True)
 
 
 def _short(value):
@@ -429,7 +429,7 @@ def main(argv: Optional[Sequence[str]]) -> int:
     try:
         analyze(args)
     except (sp.RunError, OSError) as error:
-        print(f"analyze-run: error: {error}", file=sys.stderr)
+        print(f"softbond analyze: error: {error}", file=sys.stderr)
         return 2
     return 0
 

@@ -21,7 +21,7 @@ MD_HEADER = ["χ", "UCS (MPa)", "UTS (MPa)", "UCS/UTS", "η_sc (%)",
 
 
 def progress(message):
-    print(f"table3: {message}", file=sys.stderr, flush=True)
+    print(f"softbond table3: {message}", file=sys.stderr, flush=True)
 
 
 def mean_or_none(values):
@@ -130,7 +130,7 @@ def main(argv=None):
     try:
         rows = build_rows(collect(args.run_dirs))
     except (sp.RunError, OSError) as error:
-        print(f"table3: error: {error}", file=sys.stderr)
+        print(f"softbond table3: error: {error}", file=sys.stderr)
         return 2
     text = markdown(rows)
     print(text)

@@ -91,7 +91,7 @@ class Table3Test(unittest.TestCase):
                                 capture_output=True, text=True)
         self.assertEqual(result.returncode, 2)
         self.assertNotIn("Traceback", result.stderr)
-        self.assertIn("table3: error: /nonexistent/run: not a directory",
+        self.assertIn("softbond table3: error: /nonexistent/run: not a directory",
                       result.stderr)
 
 

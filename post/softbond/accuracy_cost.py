@@ -1,4 +1,4 @@
-"""examples/accuracy-cost/run: what accuracy costs in time, one knob at a time.
+"""softbond accuracy-cost: what accuracy costs in time, one knob at a time.
 
   examples/accuracy-cost/run [--quick | --tiny] [--jobs J] [--out DIR] [--knob LIST]
       [--report-only | --report-from CSV]
@@ -102,11 +102,7 @@ def parse_args(argv):
     p.add_argument("--out", help="output directory (out/accuracy-cost[-quick|-tiny])")
     p.add_argument("--knob", help="comma-separated subset of the knobs: " + ", ".join(KNOB_ORDER))
     p.add_argument("--preset", help="print the scene variables of a preset and exit")
-    p.add_argument("--report-only", action="store_true",
-                   help="write the report from the finished tests, run nothing")
-    p.add_argument("--report-from", metavar="CSV",
-                   help="write DIR/RESULTS.md and its plots from this results.csv (e.g. the "
-                        "committed rows) instead of the run directories; run nothing")
+    sb.add_report_options(p, "DIR/RESULTS.md and its plots")
     a = p.parse_args(argv)
     check_args(a)
     return a

@@ -83,10 +83,7 @@ def parse_args(argv):
     p.add_argument("--extra", action="append", default=[],
                    help="an extra setting FACTOR:LABEL:sample|both|ucs|uts:NAME=VALUE[,...] "
                         "(repeatable), e.g. 'genesis:friction 0.3:sample:expand_friction=0.3'")
-    p.add_argument("--report-only", action="store_true", help="report finished tests only")
-    p.add_argument("--report-from", metavar="CSV",
-                   help="write DIR/attribution/STUDY.md from this results.csv (e.g. "
-                        "examples/genesis/attribution_results.csv); run nothing")
+    sb.add_report_options(p, "DIR/attribution/STUDY.md")
     p.add_argument("--list", action="store_true", help="list the factors and settings")
     a = p.parse_args(argv)
     if a.seeds < 1:

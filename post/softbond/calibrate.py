@@ -1,4 +1,4 @@
-"""examples/calibrate/run: calibrate the micro-parameters to a material's E, nu, UCS and UTS.
+"""softbond calibrate: calibrate the micro-parameters to a material's E, nu, UCS and UTS.
 
   examples/calibrate/run --E 17.27e9 --nu 0.30 --ucs 87.16e6 --uts 6.90e6
       [--ratio R] [--peak-strain EPS] [--varpi 21.33] [--tol 0.03] [--budget 20]

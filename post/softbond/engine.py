@@ -605,6 +605,16 @@ def read_csv(path: str) -> List[Dict[str, Any]]:
     return [dict(zip(columns, (_uncell(c) for c in line.split(",")))) for line in lines[1:]]
 
 
+def add_report_options(parser, writes: str) -> None:
+    """A study driver's --report-only and --report-from CSV, which write `writes` (e.g.
+    "DIR/REPORT.md and its plots") without running a test."""
+    parser.add_argument("--report-only", action="store_true",
+                        help="write %s from the finished tests, run nothing" % writes)
+    parser.add_argument("--report-from", metavar="CSV",
+                        help="write %s from this results.csv (e.g. the committed rows) instead "
+                             "of the run directories; run nothing" % writes)
+
+
 def report_rows(prog: str, path: str, columns: List[str],
                 option: str = "--report-from") -> List[Dict[str, Any]]:
     """read_csv of a study's results.csv given by a driver's option; exit 2 naming the option,

@@ -1,4 +1,4 @@
-"""examples/envelope/run: the full failure envelope (Ma & Huang Fig. 5 and section 5).
+"""softbond envelope: the full failure envelope (Ma & Huang Fig. 5 and section 5).
 
   examples/envelope/run [--study envelope|series|all] [--scale tiny|quick|paper]
       [--seeds N] [--jobs J] [--material FILE ...] [--confining LIST] [--extension LIST]
@@ -64,10 +64,7 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     p.add_argument("--extension", help="sigma1 of confined extension [MPa], comma-separated")
     p.add_argument("--out", default=os.path.join(sb.REPO, "out", "envelope"),
                    help="output directory (out/envelope)")
-    p.add_argument("--report-only", action="store_true", help="write the outputs, run nothing")
-    p.add_argument("--report-from", metavar="CSV",
-                   help="write DIR/REPORT.md and the fit plots from this results.csv (e.g. the "
-                        "committed rows) instead of the run directories; run nothing")
+    sb.add_report_options(p, "DIR/REPORT.md and the fit plots")
     a = p.parse_args(argv)
     check_args(a)
     return a

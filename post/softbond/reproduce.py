@@ -1,4 +1,4 @@
-"""examples/reproduce/run: Ma & Huang's parameter studies (Table 3, Figs. 6-7, 10, 11-13).
+"""softbond reproduce: Ma & Huang's parameter studies (Table 3, Figs. 6-7, 10, 11-13).
 
   examples/reproduce/run --study table3|fig6|fig11|all [--scale quick|paper|tiny]
       [--seeds N] [--jobs J] [--out DIR] [--material FILE] [--chi LIST] [--varpi LIST]
@@ -46,11 +46,7 @@ def parse_args(argv):
     p.add_argument("--chi", help="comma-separated subset of the study's chi values")
     p.add_argument("--varpi", help="comma-separated subset of the study's varpi values "
                    "(inf = shearFailure off)")
-    p.add_argument("--report-only", action="store_true",
-                   help="write the reports from the finished tests, run nothing")
-    p.add_argument("--report-from", metavar="CSV",
-                   help="write DIR/STUDY/REPORT.md and its plots from this results.csv (e.g. a study's committed "
-                        "rows) instead of the run directories; run nothing")
+    sb.add_report_options(p, "DIR/STUDY/REPORT.md and its plots")
     a = p.parse_args(argv)
     check_args(a)
     return a

@@ -1,4 +1,4 @@
-"""examples/toughness/run: mode-I fracture toughness K_IC of the bonded-particle material.
+"""softbond toughness: mode-I fracture toughness K_IC of the bonded-particle material.
 
   examples/toughness/run [--tests scb,beam] [--scale quick|tiny] [--sizes small,large]
       [--seeds N] [--jobs J]
@@ -51,10 +51,7 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     p.add_argument("--notch", type=float, default=0.5, help="notch depth / R or W (0.5)")
     p.add_argument("--out", default=os.path.join(sb.REPO, "out", "toughness"),
                    help="output directory (out/toughness)")
-    p.add_argument("--report-only", action="store_true", help="write the outputs, run nothing")
-    p.add_argument("--report-from", metavar="CSV",
-                   help="write REPORT.md into --out from this results.csv (a study's committed "
-                        "rows), without the run directories; run nothing")
+    sb.add_report_options(p, "DIR/REPORT.md")
     p.add_argument("--envelope-results", metavar="CSV",
                    help="the envelope study's results.csv, for Irwin's length "
                         "(default: envelope/results.csv beside --out)")

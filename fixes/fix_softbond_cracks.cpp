@@ -363,6 +363,17 @@ void FixSoftbondCracks::write_frame(const std::string &path, LAMMPS_NS::bigint l
   if (comm->me == 0) write_crack_polydata(path, last_step);
 }
 
+long FixSoftbondCracks::loading_cracks_where(const std::function<bool(const double *)> &inside) {
+  collect();
+  long n = 0;
+  if (comm->me == 0)
+    n = long(std::count_if(all_.begin(), all_.end(), [&](const BreakEvent &e) {
+      return e.phase == kPhaseLoading && inside(e.position_m);
+    }));
+  MPI_Bcast(&n, 1, MPI_LONG, 0, world);
+  return n;
+}
+
 void FixSoftbondCracks::start_loading() {
   collect();
   phase_ = kPhaseLoading;

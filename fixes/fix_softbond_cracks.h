@@ -23,6 +23,7 @@
 #define SOFTBOND_FIX_SOFTBOND_CRACKS_H
 
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,9 @@ class FixSoftbondCracks : public LAMMPS_NS::Fix {
   // Collective: a frame of the periodic series (P_<step>.vtp, P.pvd) at the current step,
   // unless the series already ends there or has no prefix; closes a series with a stop state.
   void close_series();
+  // Collective: the cracks of the loading (phase 1) whose contact point x_c [m] `inside`
+  // accepts; rank 0 counts, every rank returns the count.
+  long loading_cracks_where(const std::function<bool(const double *)> &inside);
   // Collective: the cracks recorded from now on are of the loading (CSV column phase 1).
   void start_loading();
   // fix_modify ID vtk PREFIX N: the crack VTK series, once (e.g. after a relaxation).

@@ -14,12 +14,14 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_args.h"
 #include "fix_softbond_cracks.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
+#include "region.h"
 #include "signal_handling.h"
 #include "update.h"
 #include "variable.h"
@@ -83,6 +85,7 @@ FixSoftbondLabtest::FixSoftbondLabtest(LAMMPS_NS::LAMMPS *lmp, int narg, char **
                  "fix softbond/labtest: only one such fix may be defined ('unfix' it first)");
   parse(narg, arg);
   set_hard_stop();
+  find_zone();
   if (!dynamic_cast<LabVerlet *>(update->integrate)) {
     LAMMPS_NS::Integrate *plain = update->integrate;
     update->integrate = new LabVerlet(lmp);
@@ -184,6 +187,8 @@ void FixSoftbondLabtest::parse_keyword(const std::string &key, int &a, int narg,
     a += 2;
   } else if (key == "bond") {
     parse_bond(a, narg, arg);
+  } else if (key == "zone") {
+    parse_zone(a, narg, arg);
   } else if (key == "rows" || key == "checkpoint") {
     require_values(error, kStyle, a, 2, narg, arg);
     if (key == "rows") {
@@ -201,9 +206,29 @@ void FixSoftbondLabtest::parse_keyword(const std::string &key, int &a, int narg,
                             "'; accepted keywords: test stress strain outdir every cracks "
                             "stopfrac rise margin minchecks mincracks maxstrain strainbase "
                             "failmult bond maxsteps lostfrac lossmax lossok progress checkpoint "
-                            "rows json";
+                            "rows json zone";
     error->all(FLERR, msg.c_str());
   }
+}
+
+// zone REGION N (keyword or fix_modify): N cracks of the loading inside REGION before the
+// post-peak stop.
+void FixSoftbondLabtest::parse_zone(int &a, int narg, char **arg) {
+  require_values(error, kStyle, a, 2, narg, arg);
+  zone_region_ = arg[a + 1];
+  const double n = parse_number(error, kStyle, "zone N", arg[a + 2]);
+  if (!(n >= 0 && n <= 1e15)) out_of_range(error, kStyle, "zone N", n, ">= 0 cracks");
+  rule_.zonecracks = long(n);
+  zone_ = nullptr;
+  a += 3;
+}
+
+int FixSoftbondLabtest::modify_param(int narg, char **arg) {
+  if (narg < 1 || std::strcmp(arg[0], "zone") != 0) return 0;
+  int a = 0;
+  parse_zone(a, narg, arg);
+  find_zone();
+  return 3;
 }
 
 void FixSoftbondLabtest::parse_bond(int &a, int narg, char **arg) {
@@ -246,6 +271,7 @@ void FixSoftbondLabtest::init() {
                             "' is not the ID of a fix softbond/cracks; define that fix first";
     error->all(FLERR, msg.c_str());
   }
+  find_zone();
   if (!dynamic_cast<LabVerlet *>(update->integrate))
     error->all(FLERR,
                "fix softbond/labtest: run_style was changed after the fix was defined; define "
@@ -260,7 +286,24 @@ void FixSoftbondLabtest::require_setup() const {
              "run N (pre yes)");
 }
 
+void FixSoftbondLabtest::find_zone() {
+  if (zone_region_.empty()) return;
+  const int i = domain->find_region(const_cast<char *>(zone_region_.c_str()));
+  if (i < 0) {
+    const std::string msg = std::string(kStyle) + ": zone = '" + zone_region_ +
+                            "' is not the ID of a region; accepted: the ID of a defined region";
+    error->all(FLERR, msg.c_str());
+  }
+  zone_ = domain->regions[i];
+}
+
 double FixSoftbondLabtest::count(int k) const { return cracks_->compute_vector(k); }
+
+long FixSoftbondLabtest::zone_count() const {
+  if (!zone_) return 0;
+  return cracks_->loading_cracks_where(
+      [this](const double *x) { return zone_->match(x[0], x[1], x[2]) != 0; });
+}
 
 LabCheck FixSoftbondLabtest::measure() {
   LabCheck c;
@@ -272,6 +315,7 @@ LabCheck FixSoftbondLabtest::measure() {
   n_tensile_ = long(count(2));
   n_shear_ = long(count(3));
   c.cracks = n_tensile_ + n_shear_ - cracks0_;
+  c.zone_cracks = zone_count();
   c.atoms = long(atom->natoms);
   return c;
 }
@@ -404,6 +448,14 @@ std::string FixSoftbondLabtest::member_text() const {
   return text;
 }
 
+// stop.json's "zone" member: the zone region, the cracks it asks for and those in it at the stop.
+std::string FixSoftbondLabtest::zone_json(const LabCheck &c) const {
+  if (zone_region_.empty()) return "";
+  return ", \"zone\": {\"region\": \"" + zone_region_ +
+         "\", \"cracks_required\": " + std::to_string(rule_.zonecracks) +
+         ", \"cracks\": " + std::to_string(c.zone_cracks) + "}";
+}
+
 void FixSoftbondLabtest::write_stop_json(const LabCheck &c) const {
   const std::string extra = member_text();
   if (comm->me != 0) return;
@@ -425,7 +477,7 @@ void FixSoftbondLabtest::write_stop_json(const LabCheck &c) const {
     << "}, \"n_bonds_installed\": " << installed_
     << ", \"n_bonds_broken_before_loading\": " << lost_before_
     << ", \"bond_loss_share\": " << fmt(lab_loss_share(installed_, installed_ - lost_before_))
-    << extra << "}\n";
+    << zone_json(c) << extra << "}\n";
   std::ofstream(outdir_ + "/stop.json") << j.str();
 }
 

@@ -16,6 +16,10 @@
 #include "fix.h"
 #include "physics/lab_test_rule.h"
 
+namespace LAMMPS_NS {
+class Region;
+}
+
 namespace softbond {
 
 class FixSoftbondCracks;
@@ -29,6 +33,8 @@ class FixSoftbondLabtest : public LAMMPS_NS::Fix {
   double compute_vector(int n) override;
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
+  // fix_modify ID zone REGION N: the post-peak stop asks for N cracks of the loading in REGION.
+  int modify_param(int narg, char **arg) override;
 
   // The lab fix of the simulation, or nullptr.
   static FixSoftbondLabtest *find(LAMMPS_NS::LAMMPS *lmp);
@@ -49,6 +55,7 @@ class FixSoftbondLabtest : public LAMMPS_NS::Fix {
   bool parse_number_keyword(const std::string &key, int &a, int narg, char **arg);
   bool parse_word_keyword(const std::string &key, int &a, int narg, char **arg);
   void parse_bond(int &a, int narg, char **arg);
+  void parse_zone(int &a, int narg, char **arg);
   void set_hard_stop();
   int find_variable(const std::string &name, const char *keyword) const;
   LabCheck measure();
@@ -62,10 +69,13 @@ class FixSoftbondLabtest : public LAMMPS_NS::Fix {
   void print_no_strength(const LabCheck &c) const;
   void append_rows() const;
   std::string member_text() const;
+  std::string zone_json(const LabCheck &c) const;
   double count(int k) const;  // f_cracks[k + 1]
+  long zone_count() const;    // cracks of the loading inside the zone region
+  void find_zone();
 
   std::string test_, stress_var_, strain_var_, outdir_, cracks_id_ = "cracks", json_var_;
-  std::string state_file_, rows_part_, rows_main_;
+  std::string state_file_, rows_part_, rows_main_, zone_region_;
   int every_ = 200, istress_ = -1, istrain_ = -1;
   LabStopRule rule_;
   double maxstrain_ = 0.0, strainbase_ = 0.0, failmult_ = 3.0, lostfrac_ = 0.002;
@@ -77,6 +87,7 @@ class FixSoftbondLabtest : public LAMMPS_NS::Fix {
   double progress_s_ = 5.0;
   long checkpoint_every_ = 0;
   FixSoftbondCracks *cracks_ = nullptr;
+  LAMMPS_NS::Region *zone_ = nullptr;  // zone REGION N: the region, found at init
   bool set_up_ = false, started_ = false;
   LabState state_;
   long n_tensile_ = 0, n_shear_ = 0;  // crack counts at the last check

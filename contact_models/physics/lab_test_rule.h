@@ -33,7 +33,8 @@ inline const char *lab_stop_name(LabStop r) {
 // The post-peak rule: the stress fell below stopfrac x peak after the peak, where the peak
 // counts only if it is positive, at least `rise` x peak above the stress at the start of
 // loading, reached at or after check `minchecks`, the strain has passed the peak strain by
-// `margin` x (peak strain - start strain), and at least `mincracks` bonds broke in loading.
+// `margin` x (peak strain - start strain), at least `mincracks` bonds broke in loading and
+// at least `zonecracks` of them in the zone (a notched specimen: ahead of the notch tip).
 // A peak at or below zero (confined extension past the corner of the envelope, where sigma3
 // is compressive at failure: the stress -sigma3 rises from -sigma1 to a negative peak) counts
 // once it has risen by `rise` x |start stress| from a negative start, and the stress must then
@@ -44,6 +45,7 @@ struct LabStopRule {
   double margin = 0.005;   // [-], >= 0
   long minchecks = 3;      // [checks], >= 1
   long mincracks = 0;      // [-], >= 0
+  long zonecracks = 0;     // [-], >= 0: bonds broken in loading inside the zone
   double maxstrain = 0.0;  // hard stop on the strain [-], > 0
   long maxsteps = 0;       // loading steps before step_budget (0: none)
   long minatoms = 0;       // fewer atoms in the box: lost_atoms
@@ -51,11 +53,12 @@ struct LabStopRule {
 
 // One check of the stress and strain (every N steps of loading).
 struct LabCheck {
-  long step = 0;        // time step
-  double stress = 0.0;  // [Pa]
-  double strain = 0.0;  // [-]
-  long cracks = 0;      // bonds broken since the start of loading
-  long atoms = 0;       // atoms in the box
+  long step = 0;         // time step
+  double stress = 0.0;   // [Pa]
+  double strain = 0.0;   // [-]
+  long cracks = 0;       // bonds broken since the start of loading
+  long zone_cracks = 0;  // of these, the ones inside the zone
+  long atoms = 0;        // atoms in the box
 };
 
 // The loop state: the start of loading and the running peak (the maximum of the checked
@@ -96,7 +99,7 @@ inline double lab_stop_level(const LabStopRule &r, const LabState &s) {
 inline bool lab_past_peak(const LabStopRule &r, const LabState &s, const LabCheck &c) {
   return lab_peak_counts(r, s) && c.stress < lab_stop_level(r, s) &&
          c.strain - s.peak_strain >= r.margin * (s.peak_strain - s.start_strain) &&
-         c.cracks >= r.mincracks;
+         c.cracks >= r.mincracks && c.zone_cracks >= r.zonecracks;
 }
 
 // The stop decision of a check, after lab_update_peak, in the order lost atoms, post-peak,

@@ -480,6 +480,26 @@ TEST(LabDriver, FirstRunAfterTheLabFixWithPreNoStopsNamingIt) {
       << read_text(dir + "/stderr.txt");
 }
 
+TEST(LabDriver, ZoneThatIsNotARegionStopsNamingIt) {
+  const std::string dir = fresh_dir("nozone");
+  {
+    std::ofstream f(dir + "/nozone.in");
+    f << "variable maxbase equal 0.03\nshell mkdir out\ninclude " << kLab << "/material.in\n"
+      << "variable sa equal 0\nvariable ea equal 1e-6*step\n"
+      << "fix lab all softbond/labtest test t stress v_sa strain v_ea outdir out maxstrain 1\n"
+      << "fix_modify lab zone nosuch 1\nrun 400\n";
+  }
+  const std::string cmd = "cd '" + dir + "' && " + softbond_test::softbond_executable() +
+                          " -in nozone.in " + base_args("out") +
+                          " -log none -screen /dev/null > stdout.txt 2> stderr.txt";
+  const int st = std::system(cmd.c_str());
+  EXPECT_NE(WEXITSTATUS(st), 0);
+  EXPECT_TRUE(has(read_text(dir + "/stderr.txt"),
+                  "fix softbond/labtest: zone = 'nosuch' is not the ID of a region; accepted: "
+                  "the ID of a defined region"))
+      << read_text(dir + "/stderr.txt");
+}
+
 TEST(LabDriver, StopFractionOutsideItsRangeStopsNamingIt) {
   // the scenes' range check names the -var before the fix sees the value
   const LabRun r = scene("badstopfrac", "uts", base_args("out") + " -var stopfrac 1.5");

@@ -67,6 +67,27 @@ class ToughnessStudyOnTinySpecimens(unittest.TestCase):
             self.assertAlmostEqual(s["kic_pa_sqrt_m"] / want, 1.0, delta=1e-12, msg=t["test"])
             self.assertGreater(t["notch_bonds_cut"], 0)
 
+    def test_post_peak_stop_waits_for_a_crack_grown_from_the_notch_tip(self):
+        runs = os.path.join(self.out, "runs")
+        for key in os.listdir(runs):
+            stop_path = os.path.join(runs, key, "stop.json")
+            if not os.path.isfile(stop_path):
+                continue
+            t = json.load(open(os.path.join(runs, key, "test.json")))
+            stop = json.load(open(stop_path))
+            xlo, xhi, zlo, zhi = t["tip_zone_m"]
+            self.assertGreater(zlo, t["notch_tip_m"][2], t["test"])  # ahead of the tip
+            self.assertLess(xlo, t["notch_tip_m"][0])
+            self.assertGreater(xhi, t["notch_tip_m"][0])
+            with open(os.path.join(runs, key, "cracks.csv")) as f:
+                rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+            inside = [r for r in rows if int(r["phase"]) == 1 and xlo <= float(r["x_m"]) <= xhi
+                      and zlo <= float(r["z_m"]) <= zhi]
+            self.assertEqual(stop["zone"]["cracks_required"], 1, t["test"])
+            self.assertGreaterEqual(stop["zone"]["cracks"], 1, t["test"])
+            # counted by the fix at the stop, here from the crack table: the same rows
+            self.assertEqual(stop["zone"]["cracks"], len(inside), t["test"])
+
     def test_rerun_runs_nothing(self):
         rc, text = run_driver(DRIVER, ARGS + ["--out", self.out])
         self.assertEqual(rc, 0, text)

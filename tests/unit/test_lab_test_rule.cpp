@@ -155,6 +155,28 @@ TEST(LabTestRule, StopNeedsTheCracksOfTheRule) {
   EXPECT_TRUE(lab_past_peak(rule, s, below));
 }
 
+// A notched specimen: a load drop with cracks elsewhere (at a support) is not the stop; the
+// stop waits for a crack inside the zone ahead of the notch tip.
+TEST(LabTestRule, StopNeedsTheZoneCracksOfTheRule) {
+  LabStopRule rule = rule_with_hard_stop(100);
+  rule.mincracks = 1;
+  rule.zonecracks = 1;
+  LabState s;
+  for (double stress : {1.0, 2.0, 3.0, 4.0}) {
+    LabCheck c;
+    c.stress = c.strain = stress;
+    lab_update_peak(s, c);
+  }
+  LabCheck below;
+  below.strain = 5;
+  below.stress = 1;
+  below.cracks = 3;
+  EXPECT_FALSE(lab_past_peak(rule, s, below));
+  below.zone_cracks = 1;
+  EXPECT_TRUE(lab_past_peak(rule, s, below));
+  EXPECT_EQ(lab_decide(rule, s, below), LabStop::kPostPeak);
+}
+
 TEST(LabTestRule, HardStopsInTheirOrderWithTheirReasons) {
   LabStopRule rule = rule_with_hard_stop(0.01);
   rule.maxsteps = 1000;

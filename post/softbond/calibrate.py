@@ -321,9 +321,10 @@ def write_outputs(a, history, status, t0):
                                           if v is not None and k not in ("wall_s", "cpu_s", "why")),
              "# scale %s, genesis seed %d, bond seed %d" % (a.scale, a.seed,
                                                              sb.BASELINE_VARS["seed"])]
-    for k in ("Ec", "Eb", "kappa", "kappab", "mu", "sigma", "sigsd", "tau", "tausd", "chi", "rho"):
+    written = ("Ec", "Eb", "kappa", "kappab", "mu", "sigma", "sigsd", "tau", "tausd", "chi", "rho")
+    for k in written:
         lines.append("variable %-6s index %s" % (k, repr(p[k])))
-    for k in sorted(a.passed):
+    for k in sorted(set(a.passed) - set(written)):
         lines.append("variable %-6s index %s" % (k, a.passed[k]))
     lines += extra.material_lines(a, best["params"])
     with open(os.path.join(a.out, "material.in"), "w") as f:
@@ -342,7 +343,7 @@ def write_outputs(a, history, status, t0):
 
 def material_headline(a, history, status, best):
     """First line of material.in: 'every target within' only for a converged calibration."""
-    head = "# Calibrated material (examples/calibrate/run --name %s): run %d of %d, " % (
+    head = "# Calibrated material (bin/softbond calibrate --name %s): run %d of %d, " % (
         a.name, best["run"], len(history))
     if best["worst"] is None:
         return head + "NOT calibrated: no run measured every target"
@@ -357,10 +358,12 @@ def report(a, history, status, best, doc):
     qs += extra.quantities(a)
     added = extra.param_headers(a)
     out = ["# Calibration `%s`" % a.name, "",
-           "Status: **%s**. %d runs (budget %d), tolerance %.1f %%, ϖ = %g, %s scale, genesis "
+           "Status: **%s**. %d runs (budget %d), tolerance %.1f %%, ϖ %s %g, %s scale, genesis "
            "seed %d; the tests took %s of CPU time in all (%s of wall time, two side by side; "
            "load average %.1f at the end)."
-           % (status, len(history), a.budget, 100 * a.tol, a.varpi, a.scale, a.seed,
+           % (status, len(history), a.budget, 100 * a.tol,
+              "fitted from" if a.phi is not None and a.phi_by == "varpi" else "=", a.varpi,
+              a.scale, a.seed,
               sb.fmt_hms(doc["test_cpu_s"]), sb.fmt_hms(doc["test_wall_s"]),
               doc["load_average"]), "",
            "Targets: " + ", ".join("%s = %g" % kv for kv in sorted(a.targets.items())) +

@@ -193,15 +193,16 @@ def load_average():
 # ----------------------------------------------------------------------------
 
 class Sample:
-    """A specimen made by make-sample: shape, size, seed and genesis options."""
+    """A specimen made by make-sample: shape, size, seed and genesis options (a disc's
+    thickness, if not given, is half its diameter)."""
 
     def __init__(self, scale="quick", seed=1, shape="cylinder", **options):
         if scale not in SCALES:
             raise StudyError("scale %s is not accepted; accepted: %s"
                              % (scale, " | ".join(SCALES)))
         size = dict(SCALES[scale])
-        size.update({k: options.pop(k) for k in ("diameter", "height", "width", "depth")
-                     if k in options})
+        size.update({k: options.pop(k) for k in ("diameter", "height", "width", "depth",
+                                                 "thickness") if k in options})
         self.scale, self.shape, self.seed = scale, shape, int(seed)
         self.size = size
         self.options = options
@@ -214,7 +215,7 @@ class Sample:
         args = ["--shape", self.shape, "--seed", str(self.seed)]
         if self.shape == "disc":
             args += ["--diameter", repr(self.size["diameter"]),
-                     "--thickness", repr(0.5 * self.size["diameter"])]
+                     "--thickness", repr(self.size.get("thickness", 0.5 * self.size["diameter"]))]
         elif self.shape == "prism":
             args += ["--width", repr(self.size["width"]), "--depth", repr(self.size["depth"]),
                      "--height", repr(self.size["height"])]

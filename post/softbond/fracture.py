@@ -15,7 +15,7 @@ SI units: N, m, Pa sqrt(m).
 """
 
 import math
-from typing import Dict, Sequence
+from typing import Any, Dict, Sequence
 
 import numpy as np
 
@@ -84,3 +84,27 @@ def process_zone(positions_m: np.ndarray, tip_m: Sequence[float], direction: Seq
     lo, hi = np.percentile(offset[keep], [5.0, 95.0])
     return {"length_m": float(np.percentile(ahead[keep], 90.0)), "width_m": float(hi - lo),
             "count": int(keep.sum())}
+
+
+def size_effect_fit(sizes_m: Sequence[float], toughness: Sequence[float]) -> Dict[str, Any]:
+    """Bazant's size effect law for geometrically similar notched specimens, fitted by least
+    squares: the apparent toughness K(D) of size D follows K^2 = K_inf^2 D / (D + D0), i.e.
+    1 / K^2 = 1 / K_inf^2 + (D0 / K_inf^2) / D, linear in 1 / D (Bazant and Kazemi 1990, Int J
+    Fract 44:111-131).  Returns k_inf (the toughness of an infinitely large specimen, same unit
+    as `toughness`), d0_m (the transitional size [m]) and rms_rel (the RMS of K_fit / K - 1);
+    k_inf and d0_m are None when the intercept is not positive (K still grows as sqrt(D):
+    every specimen is smaller than the process zone).  At least two distinct sizes."""
+    d = np.asarray(sizes_m, float)
+    k = np.asarray(toughness, float)
+    if d.size != k.size or len(set(d.tolist())) < 2 or (k <= 0).any() or (d <= 0).any():
+        raise ValueError("size_effect_fit: needs >= 2 distinct sizes > 0 and toughness > 0, "
+                         "one per size; got sizes %s, toughness %s" % (d.tolist(), k.tolist()))
+    y = 1.0 / k ** 2
+    slope, intercept = np.polyfit(1.0 / d, y, 1)
+    if intercept <= 1e-9 * float(np.mean(y)):  # zero up to the round-off of the fit
+        return {"k_inf": None, "d0_m": None, "rms_rel": None}
+    k_inf = intercept ** -0.5
+    d0 = slope / intercept
+    fit = k_inf * np.sqrt(d / (d + d0))
+    return {"k_inf": float(k_inf), "d0_m": float(d0),
+            "rms_rel": float(np.sqrt(np.mean((fit / k - 1.0) ** 2)))}

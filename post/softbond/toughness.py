@@ -22,6 +22,7 @@ the ratio of the large to the small specimen, the process zone, Irwin's length
 from softbond import repo
 import argparse
 import csv
+import math
 import os
 import subprocess
 import sys
@@ -33,9 +34,15 @@ from softbond import fracture as kt
 PROG = "softbond toughness"
 CALIBRATED = os.path.join(sb.REPO, "examples", "calibrate", "berea-quick.in")
 # Specimens [m] per scale: SCB disc diameter (thickness D/2), beam height (thickness W,
-# length 5 W); tiny: the CI size, one size only.
+# length 5 W); tiny: the CI size, one size only; series: geometrically similar in the plane
+# of loading (x1 to x8: 1 to 8 times D = 36 mm or W = 10 mm) at the one thickness
+# SERIES_THICKNESS, for the size effect law (fracture.size_effect_fit).
 SIZES = {"quick": {"scb": {"small": 0.036, "large": 0.054}, "beam": {"small": 0.010, "large": 0.015}},
-         "tiny": {"scb": {"small": 0.024}, "beam": {"small": 0.008}}}
+         "tiny": {"scb": {"small": 0.024}, "beam": {"small": 0.008}},
+         "series": {"scb": {"x1": 0.036, "x2": 0.072, "x4": 0.144, "x8": 0.288},
+                    "beam": {"x1": 0.010, "x2": 0.020, "x4": 0.040, "x8": 0.080}}}
+DEFAULT_SIZES = {"quick": "small,large", "tiny": "small", "series": "x1,x2,x4"}
+SERIES_THICKNESS = 0.010  # [m]: about 4.7 mean particle diameters
 TESTS = ("scb", "beam")
 
 
@@ -43,8 +50,9 @@ def parse_args(argv: Optional[Sequence[str]]) -> argparse.Namespace:
     """The checked options of softbond toughness."""
     p = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n\n")[0])
     p.add_argument("--tests", default="scb,beam", help="scb,beam (both)")
-    p.add_argument("--sizes", help="small,large (both; tiny: small)")
-    p.add_argument("--scale", default="quick", help="quick | tiny (quick)")
+    p.add_argument("--sizes", help="small,large (both; tiny: small; series: x1,x2,x4 of "
+                                   "x1,x2,x4,x8)")
+    p.add_argument("--scale", default="quick", help="quick | tiny | series (quick)")
     p.add_argument("--seeds", type=int, default=1, help="genesis seeds 1..N (1)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="tests side by side")
     p.add_argument("--material", action="append", help="material snippet or table1 (repeatable)")
@@ -74,9 +82,9 @@ def check_args(a: argparse.Namespace) -> None:
     """Exit 2 on a bad option; add test_list, size_list and materials to a."""
     a.test_list = subset("--tests", a.tests, TESTS)
     if a.scale not in SIZES:
-        sb.fail(PROG, "--scale %s is not accepted; accepted: quick | tiny" % a.scale)
+        sb.fail(PROG, "--scale %s is not accepted; accepted: %s" % (a.scale, " | ".join(SIZES)))
     allowed = tuple(SIZES[a.scale]["scb"])
-    a.sizes = a.sizes or ",".join(allowed)
+    a.sizes = a.sizes or DEFAULT_SIZES[a.scale]
     a.size_list = subset("--sizes", a.sizes, allowed)
     for name in ("seeds", "jobs"):
         if getattr(a, name) < 1:
@@ -91,12 +99,16 @@ def check_args(a: argparse.Namespace) -> None:
         sb.fail(PROG, str(e))
 
 
-def sample_of(test: str, size_m: float, seed: int) -> sb.Sample:
-    """The specimen of a test: an SCB disc of diameter size_m or a beam of height size_m."""
+def sample_of(test: str, size_m: float, seed: int, thickness_m: Optional[float] = None
+              ) -> sb.Sample:
+    """The specimen of a test: an SCB disc of diameter size_m (thickness size_m / 2) or a beam
+    of height size_m (thickness size_m), or both of thickness thickness_m if given."""
     if test == "scb":
-        return sb.Sample("quick", seed, shape="disc", diameter=size_m)
-    return sb.Sample("quick", seed, shape="prism", width=5 * size_m, depth=size_m,
-                     height=size_m)
+        if thickness_m is None:
+            return sb.Sample("quick", seed, shape="disc", diameter=size_m)
+        return sb.Sample("quick", seed, shape="disc", diameter=size_m, thickness=thickness_m)
+    return sb.Sample("quick", seed, shape="prism", width=5 * size_m,
+                     depth=size_m if thickness_m is None else thickness_m, height=size_m)
 
 
 def jobs_for(a: argparse.Namespace) -> List[sb.Job]:
@@ -111,7 +123,8 @@ def jobs_for(a: argparse.Namespace) -> List[sb.Job]:
                     size_m = SIZES[a.scale][test][size]
                     point = {"material": name, "test": test, "size": size, "size_m": size_m,
                              "seed": seed}
-                    jobs.append(sb.Job(test, sample_of(test, size_m, seed), v,
+                    thickness = SERIES_THICKNESS if a.scale == "series" else None
+                    jobs.append(sb.Job(test, sample_of(test, size_m, seed, thickness), v,
                                        point=point, label="%s %s %s seed %d"
                                        % (name, test, size, seed)))
     return jobs
@@ -191,17 +204,50 @@ def table(rows: Sequence[Dict[str, Any]], uts: Dict[str, float]
 
 
 def size_effect(groups: Dict[Tuple[str, str, str], List[Dict[str, Any]]]) -> List[str]:
-    """The report lines of K_IC(large) / K_IC(small) per material and test."""
+    """The report lines of the mean K_IC of each larger size over that of the smallest, per
+    material and test, and the size effect law where there are three sizes or more."""
     out = []
-    for (m, t, size), g in sorted(groups.items()):
-        if size != "large" or (m, t, "small") not in groups:
-            continue
-        big = mean([r["kic_mpa_sqrt_m"] for r in g])
-        small = mean([r["kic_mpa_sqrt_m"] for r in groups[(m, t, "small")]])
-        if big and small:
-            out.append("- %s, %s: K_IC(large) / K_IC(small) = %.3f (sizes %g and %g mm)" % (
-                m, t, big / small, 1e3 * g[0]["size_m"], 1e3 * groups[(m, t, "small")][0]["size_m"]))
+    for (m, t) in sorted({(m, t) for m, t, _ in groups}):
+        sized = sorted(((g[0]["size_m"], size, mean([r["kic_mpa_sqrt_m"] for r in g]))
+                        for (gm, gt, size), g in groups.items() if (gm, gt) == (m, t)))
+        small_m, small, k_small = sized[0]
+        for size_m, size, k in sized[1:]:
+            if k and k_small:
+                out.append("- %s, %s: K_IC(%s) / K_IC(%s) = %.3f (sizes %g and %g mm)" % (
+                    m, t, size, small, k / k_small, 1e3 * size_m, 1e3 * small_m))
+        if len(sized) >= 3:
+            out += size_effect_law(m, t, [r for (gm, gt, _), g in sorted(groups.items())
+                                          if (gm, gt) == (m, t) for r in g])
     return out
+
+
+def size_effect_law(material: str, test: str, rows: Sequence[Dict[str, Any]]) -> List[str]:
+    """The report lines of Bazant's size effect law fitted to every test of a material and
+    test (all seeds), and to each seed alone (K_inf as mean +- sd over the seeds)."""
+    done = [r for r in rows if r["kic_mpa_sqrt_m"] is not None]
+    if len({r["size_m"] for r in done}) < 3:
+        return ["- %s, %s: size effect law needs K_IC at 3 sizes or more" % (material, test)]
+    fit = kt.size_effect_fit([r["size_m"] for r in done], [r["kic_mpa_sqrt_m"] for r in done])
+    if fit["k_inf"] is None:
+        return ["- %s, %s: size effect law: no asymptote (K_IC grows as sqrt(size) or faster: "
+                "every specimen is within the process zone's size)" % (material, test)]
+    per_seed = []
+    for seed in sorted({r["seed"] for r in done}):
+        mine = [r for r in done if r["seed"] == seed]
+        if len({r["size_m"] for r in mine}) >= 2:
+            f = kt.size_effect_fit([r["size_m"] for r in mine],
+                                   [r["kic_mpa_sqrt_m"] for r in mine])
+            if f["k_inf"] is not None:
+                per_seed.append(f["k_inf"])
+    spread = ""
+    if len(per_seed) >= 2:
+        m = sum(per_seed) / len(per_seed)
+        sd = math.sqrt(sum((v - m) ** 2 for v in per_seed) / (len(per_seed) - 1))
+        spread = "; per seed %.3g +- %.2g (%d seeds)" % (m, sd, len(per_seed))
+    return ["- %s, %s: size effect law K^2 = K_inf^2 D / (D + D0): K_inf = %.3g MPa m^0.5, "
+            "D0 = %.3g mm, RMS misfit %.1f %% (%d tests)%s"
+            % (material, test, fit["k_inf"], 1e3 * fit["d0_m"], 100 * fit["rms_rel"], len(done),
+               spread)]
 
 
 def pictured(row: Dict[str, Any]) -> bool:
@@ -243,6 +289,9 @@ def report(a: argparse.Namespace, rows: Sequence[Dict[str, Any]], uts: Dict[str,
              "percentile ahead of the tip; width: 5-95 %% range across). Irwin's length uses the "
              "UTS of the envelope study (out/envelope/results.csv) where it is there."
              % (PROG, a.tests, a.scale, a.sizes, a.seeds, a.notch), ""]
+    if a.scale == "series":
+        lines += ["Series: every specimen %g mm thick; SCB D = 36 mm x1 to x8, beam W = 10 mm "
+                  "x1 to x8 (length 5 W, span 4 W)." % (1e3 * SERIES_THICKNESS), ""]
     body, groups = table(rows, uts)
     lines += body + ["", "## Size effect", ""] + (size_effect(groups) or ["- needs both sizes"])
     failed = [r for r in rows if r["kic_mpa_sqrt_m"] is None]

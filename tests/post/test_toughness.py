@@ -68,3 +68,52 @@ class ProcessZone(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class SizeEffectLaw(unittest.TestCase):
+    def test_fit_recovers_k_inf_and_d0_of_exact_points(self):
+        k_inf, d0 = 2.0e6, 0.03
+        sizes = [0.01, 0.02, 0.04, 0.08]
+        k = [k_inf * math.sqrt(d / (d + d0)) for d in sizes]
+        fit = kt.size_effect_fit(sizes, k)
+        # exact points of the law: least squares in 1/D returns them to round-off
+        self.assertAlmostEqual(fit["k_inf"] / k_inf, 1.0, delta=1e-12)
+        self.assertAlmostEqual(fit["d0_m"] / d0, 1.0, delta=1e-10)
+        self.assertLess(fit["rms_rel"], 1e-12)
+
+    def test_fit_of_noisy_points_reports_the_scatter(self):
+        k_inf, d0 = 1.5e6, 0.02
+        sizes = [0.01, 0.01, 0.02, 0.02, 0.04, 0.04]
+        noise = [1.05, 0.95, 1.04, 0.96, 1.03, 0.97]
+        k = [k_inf * math.sqrt(d / (d + d0)) * n for d, n in zip(sizes, noise)]
+        fit = kt.size_effect_fit(sizes, k)
+        # +-3 to 5 % symmetric noise per size moves K_inf by a few percent, not more
+        self.assertAlmostEqual(fit["k_inf"] / k_inf, 1.0, delta=0.05)
+        self.assertGreater(fit["rms_rel"], 0.02)
+        self.assertLess(fit["rms_rel"], 0.06)
+
+    def test_toughness_growing_as_sqrt_size_or_faster_has_no_asymptote(self):
+        sizes = [0.01, 0.02, 0.04]
+        for power in (0.5, 0.7):  # intercept zero (to round-off) and negative
+            fit = kt.size_effect_fit(sizes, [d ** power * 1e7 for d in sizes])
+            self.assertIsNone(fit["k_inf"], power)
+            self.assertIsNone(fit["d0_m"], power)
+
+    def test_one_size_is_refused(self):
+        with self.assertRaisesRegex(ValueError, "needs >= 2 distinct sizes"):
+            kt.size_effect_fit([0.01, 0.01], [1e6, 1.1e6])
+
+
+class SeriesSpecimens(unittest.TestCase):
+    def test_series_specimens_share_one_thickness(self):
+        from softbond import toughness
+        disc = toughness.sample_of("scb", 0.072, 1, toughness.SERIES_THICKNESS).make_args()
+        beam = toughness.sample_of("beam", 0.040, 1, toughness.SERIES_THICKNESS).make_args()
+        self.assertEqual(disc[disc.index("--thickness") + 1], repr(toughness.SERIES_THICKNESS))
+        self.assertEqual(beam[beam.index("--depth") + 1], repr(toughness.SERIES_THICKNESS))
+        self.assertEqual(beam[beam.index("--width") + 1], repr(5 * 0.040))
+
+    def test_quick_specimens_keep_thickness_half_the_diameter(self):
+        from softbond import toughness
+        disc = toughness.sample_of("scb", 0.036, 1).make_args()
+        self.assertEqual(disc[disc.index("--thickness") + 1], repr(0.5 * 0.036))

@@ -467,21 +467,26 @@ def plot_mohr(name: str, f: Dict[str, Any], path: str) -> str:
     fig, ax = spl.plt.subplots(figsize=(6.4, 4.0))
     theta = [math.pi * k / 100 for k in range(101)]
     right = 0.0
-    for c in env.mohr_circles([p for p in f["points"] if p.seed == min(q.seed for q in f["points"])]):
-        ax.plot([(c["centre_pa"] + c["radius_pa"] * math.cos(t)) / MPA for t in theta],
-                [c["radius_pa"] * math.sin(t) / MPA for t in theta], "-", color="tab:blue", lw=0.8)
-        right = max(right, c["centre_pa"] + c["radius_pa"])
+    seeds = sorted({p.seed for p in f["points"]})
+    for k, seed in enumerate(seeds):  # every seed's circles: the line is fitted to all of them
+        circles = env.mohr_circles([p for p in f["points"] if p.seed == seed])
+        for i, c in enumerate(circles):
+            ax.plot([(c["centre_pa"] + c["radius_pa"] * math.cos(t)) / MPA for t in theta],
+                    [c["radius_pa"] * math.sin(t) / MPA for t in theta], ("-", ":")[k % 2],
+                    color=spl.plt.cm.tab10(k % 10), lw=0.8,
+                    label="seed %d" % seed if i == 0 else None)
+            right = max(right, c["centre_pa"] + c["radius_pa"])
     if "error" not in mc:
         tan = math.tan(math.radians(mc["phi_deg"]))
         xs = [-mc["cutoff_pa"], right]
         ax.plot([x / MPA for x in xs], [(mc["c_pa"] + x * tan) / MPA for x in xs], "--",
                 color="black", label="tau = c + sigma tan phi: c %.3g MPa, phi %.1f deg"
                 % (mc["c_pa"] / MPA, mc["phi_deg"]))
-        ax.legend(fontsize=7)
+    ax.legend(fontsize=7)
     ax.set_aspect("equal")
     ax.set_xlabel("normal stress (MPa)")
     ax.set_ylabel("shear stress (MPa)")
-    ax.set_title("Mohr circles at failure (first seed): %s" % name)
+    ax.set_title("Mohr circles at failure (%d seeds): %s" % (len(seeds), name))
     return spl.save(fig, path)
 
 

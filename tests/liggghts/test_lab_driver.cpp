@@ -51,12 +51,12 @@ std::string fresh_dir(const std::string &name) {
   return d.string();
 }
 
-// liggghts-softbond -in examples/lab/in.<scene> ARGS -log none -screen /dev/null
-LabRun scene(const std::string &name, const std::string &test, const std::string &args) {
+// In dir: liggghts-softbond -in INPUT ARGS -log none -screen /dev/null
+LabRun run_input(const std::string &dir, const std::string &input, const std::string &args) {
   LabRun r;
-  r.dir = fresh_dir(name);
+  r.dir = dir;
   const std::string cmd = "cd '" + r.dir + "' && " + softbond_test::softbond_executable() +
-                          " -in " + kLab + "/in." + test + " " + args +
+                          " -in " + input + " " + args +
                           " -log none -screen /dev/null > stdout.txt 2> stderr.txt";
   const int st = std::system(cmd.c_str());
   r.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -65,12 +65,28 @@ LabRun scene(const std::string &name, const std::string &test, const std::string
   return r;
 }
 
+// liggghts-softbond -in examples/lab/in.<scene> ARGS -log none -screen /dev/null
+LabRun scene(const std::string &name, const std::string &test, const std::string &args) {
+  return run_input(fresh_dir(name), kLab + "/in." + test, args);
+}
+
 // The committed tiny cylinder of the lab tests (no genesis needed).
 std::string tiny_sample() { return kRepo + "/tests/liggghts/data/lab-tiny-cylinder"; }
 
 std::string base_args(const std::string &outdir) {
   return "-var labdir " + kLab + " -var sampledir " + tiny_sample() + " -var outdir " + outdir +
          " -var D0 0.012";
+}
+
+// A deck of the tiny cylinder with material.in, a stress and a strain variable, and then the
+// given lines (a lab fix and its run), run as `scene` runs.
+LabRun lab_fix_deck(const std::string &name, const std::string &lines) {
+  const std::string dir = fresh_dir(name);
+  std::ofstream(dir + "/" + name + ".in")
+      << "variable maxbase equal 0.03\nshell mkdir out\ninclude " << kLab << "/material.in\n"
+      << "variable sa equal 0\nvariable ea equal 1e-6*step\n"
+      << lines;
+  return run_input(dir, name + ".in", base_args("out"));
 }
 
 double json_number(const std::string &text, const std::string &key) {
@@ -195,6 +211,9 @@ TEST(LabDriver, EveryOutOfRangeSceneValueStopsNamingTheVarValueAndRange) {
        "-var confining = -1e6 is out of range; accepted range [0,inf) Pa"},
       {"triaxial", "nramp", "-1",
        "-var nramp = -1 is out of range; accepted range whole numbers in [0,inf)"},
+      {"scb", "tipgrow", "0.6", "-var tipgrow = 0.6 is out of range; accepted range (0,0.5]"},
+      {"beam", "tipcracks", "-1",
+       "-var tipcracks = -1 is out of range; accepted range whole numbers in [0,inf)"},
       {"triaxial", "memevery", "0",
        "-var memevery = 0 is out of range; accepted range whole numbers in [1,inf)"},
   };
@@ -461,43 +480,27 @@ TEST(LabDriver, LoadingThatDoesNotMoveStopsNamingTheStrain) {
 // After earlier runs, `run N pre no` skips the set-up, so a fix defined since then would never
 // be set up; fix softbond/labtest stops instead.
 TEST(LabDriver, FirstRunAfterTheLabFixWithPreNoStopsNamingIt) {
-  const std::string dir = fresh_dir("preno");
-  {
-    std::ofstream f(dir + "/preno.in");
-    f << "variable maxbase equal 0.03\nshell mkdir out\ninclude " << kLab << "/material.in\n"
-      << "variable sa equal 0\nvariable ea equal 1e-6*step\n"
-      << "fix lab all softbond/labtest test t stress v_sa strain v_ea outdir out maxstrain 1\n"
-      << "run 400 pre no post no\n";
-  }
-  const std::string cmd = "cd '" + dir + "' && " + softbond_test::softbond_executable() +
-                          " -in preno.in " + base_args("out") +
-                          " -log none -screen /dev/null > stdout.txt 2> stderr.txt";
-  const int st = std::system(cmd.c_str());
-  EXPECT_NE(WEXITSTATUS(st), 0);
-  EXPECT_TRUE(has(read_text(dir + "/stderr.txt"),
+  const LabRun r = lab_fix_deck(
+      "preno",
+      "fix lab all softbond/labtest test t stress v_sa strain v_ea outdir out maxstrain 1\n"
+      "run 400 pre no post no\n");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err,
                   "fix softbond/labtest: the run after defining the fix skipped the set-up "
                   "(run N pre no)"))
-      << read_text(dir + "/stderr.txt");
+      << r.err;
 }
 
 TEST(LabDriver, ZoneThatIsNotARegionStopsNamingIt) {
-  const std::string dir = fresh_dir("nozone");
-  {
-    std::ofstream f(dir + "/nozone.in");
-    f << "variable maxbase equal 0.03\nshell mkdir out\ninclude " << kLab << "/material.in\n"
-      << "variable sa equal 0\nvariable ea equal 1e-6*step\n"
-      << "fix lab all softbond/labtest test t stress v_sa strain v_ea outdir out maxstrain 1\n"
-      << "fix_modify lab zone nosuch 1\nrun 400\n";
-  }
-  const std::string cmd = "cd '" + dir + "' && " + softbond_test::softbond_executable() +
-                          " -in nozone.in " + base_args("out") +
-                          " -log none -screen /dev/null > stdout.txt 2> stderr.txt";
-  const int st = std::system(cmd.c_str());
-  EXPECT_NE(WEXITSTATUS(st), 0);
-  EXPECT_TRUE(has(read_text(dir + "/stderr.txt"),
+  const LabRun r = lab_fix_deck(
+      "nozone",
+      "fix lab all softbond/labtest test t stress v_sa strain v_ea outdir out maxstrain 1\n"
+      "fix_modify lab zone nosuch 1\nrun 400\n");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_TRUE(has(r.err,
                   "fix softbond/labtest: zone = 'nosuch' is not the ID of a region; accepted: "
                   "the ID of a defined region"))
-      << read_text(dir + "/stderr.txt");
+      << r.err;
 }
 
 TEST(LabDriver, StopFractionOutsideItsRangeStopsNamingIt) {

@@ -457,6 +457,7 @@ class Study:
         return os.path.join(self.dir, "runs", job.key, "failed.json")
 
     def finish(self, job, res, todo, state, describe):
+        os.makedirs(os.path.dirname(self.failed_path(job)), exist_ok=True)  # failed before its run
         if "error" in res:
             write_json_atomic(self.failed_path(job), res)
         else:

@@ -35,11 +35,13 @@ PROG = "softbond toughness"
 CALIBRATED = os.path.join(sb.REPO, "examples", "calibrate", "berea-quick.in")
 # Specimens [m] per scale: SCB disc diameter (thickness D/2), beam height (thickness W,
 # length 5 W); tiny: the CI size, one size only; series: geometrically similar in the plane
-# of loading (x1 to x8: 1 to 8 times D = 36 mm or W = 10 mm) at the one thickness
-# SERIES_THICKNESS, for the size effect law (fracture.size_effect_fit).
+# of loading (x1 to x8: 1 to 8 times D = 72 mm or W = 10 mm) at the one thickness
+# SERIES_THICKNESS, for the size effect law (fracture.size_effect_fit).  The series' SCB starts
+# at 72 mm: a 36 mm half disc 10 mm thick (600 spheres) jams under the loader (its peak at 1.5 %
+# loader displacement / R, three times that of the 72 mm disc, and K_IC 5.5 MPa m^0.5).
 SIZES = {"quick": {"scb": {"small": 0.036, "large": 0.054}, "beam": {"small": 0.010, "large": 0.015}},
          "tiny": {"scb": {"small": 0.024}, "beam": {"small": 0.008}},
-         "series": {"scb": {"x1": 0.036, "x2": 0.072, "x4": 0.144, "x8": 0.288},
+         "series": {"scb": {"x1": 0.072, "x2": 0.144, "x4": 0.288, "x8": 0.576},
                     "beam": {"x1": 0.010, "x2": 0.020, "x4": 0.040, "x8": 0.080}}}
 DEFAULT_SIZES = {"quick": "small,large", "tiny": "small", "series": "x1,x2,x4"}
 SERIES_THICKNESS = 0.010  # [m]: about 4.7 mean particle diameters
@@ -290,7 +292,7 @@ def report(a: argparse.Namespace, rows: Sequence[Dict[str, Any]], uts: Dict[str,
              "UTS of the envelope study (out/envelope/results.csv) where it is there."
              % (PROG, a.tests, a.scale, a.sizes, a.seeds, a.notch), ""]
     if a.scale == "series":
-        lines += ["Series: every specimen %g mm thick; SCB D = 36 mm x1 to x8, beam W = 10 mm "
+        lines += ["Series: every specimen %g mm thick; SCB D = 72 mm x1 to x8, beam W = 10 mm "
                   "x1 to x8 (length 5 W, span 4 W)." % (1e3 * SERIES_THICKNESS), ""]
     body, groups = table(rows, uts)
     lines += body + ["", "## Size effect", ""] + (size_effect(groups) or ["- needs both sizes"])

@@ -107,7 +107,7 @@ class SizeEffectLaw(unittest.TestCase):
 class SeriesSpecimens(unittest.TestCase):
     def test_series_specimens_share_one_thickness(self):
         from softbond import toughness
-        disc = toughness.sample_of("scb", 0.072, 1, toughness.SERIES_THICKNESS).make_args()
+        disc = toughness.sample_of("scb", 0.144, 1, toughness.SERIES_THICKNESS).make_args()
         beam = toughness.sample_of("beam", 0.040, 1, toughness.SERIES_THICKNESS).make_args()
         self.assertEqual(disc[disc.index("--thickness") + 1], repr(toughness.SERIES_THICKNESS))
         self.assertEqual(beam[beam.index("--depth") + 1], repr(toughness.SERIES_THICKNESS))

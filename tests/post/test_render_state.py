@@ -16,6 +16,8 @@ import subprocess
 import tempfile
 import unittest
 
+import numpy as np
+
 import synthetic_runs as syn
 import test_render_cracks as trc
 
@@ -123,3 +125,16 @@ class RenderStateTest(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class NotchLine(unittest.TestCase):
+    def test_notch_runs_from_the_mouth_to_the_tip(self):
+        from softbond.paraview import crack_state as cs
+        line = cs.notch_polyline({"notch_tip_m": [0.0, 0.0, 0.004], "notch_direction": [0, 0, 1],
+                                  "notch_m": 0.005})
+        np.testing.assert_allclose(line[0], [0.0, 0.0, -0.001], atol=1e-15)
+        np.testing.assert_allclose(line[1], [0.0, 0.0, 0.004], atol=1e-15)
+
+    def test_specimen_without_a_notch_has_none(self):
+        from softbond.paraview import crack_state as cs
+        self.assertIsNone(cs.notch_polyline({"test": "ucs"}))

@@ -187,6 +187,15 @@ def specimen_shape(test: Dict[str, Any], particle_bounds: Optional[Sequence[floa
     return centre, axis, float(diameter), float(length)
 
 
+def notch_polyline(test: Dict[str, Any]) -> Optional[List[np.ndarray]]:
+    """The notch of a notched specimen's test.json as a line from its mouth to its tip
+    (notch_tip_m - notch_m notch_direction to notch_tip_m) [m]; None without a notch."""
+    if not all(test.get(k) for k in ("notch_tip_m", "notch_direction", "notch_m")):
+        return None
+    tip = np.asarray(test["notch_tip_m"], float)
+    return [tip - float(test["notch_m"]) * np.asarray(test["notch_direction"], float), tip]
+
+
 def _basis(axis):
     """Two unit vectors perpendicular to the axis."""
     if axis[2]:

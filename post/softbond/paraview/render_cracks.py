@@ -14,7 +14,8 @@ cracks than cracks.csv). Each crack is a thin disc (cylinder glyph, radius
 = bond radius, height = 0.1 * radius) whose axis is the crack normal;
 tensile cracks (mode 1) blue, shear cracks (mode 2) green. The particle
 frame at or before S is drawn underneath as faint grey spheres, with the
-specimen's outline, a scale bar and the mode counts.
+specimen's outline, a scale bar and the mode counts; the notch of a notched
+specimen (test.json notch_tip_m, notch_direction, notch_m) as a red line.
 """
 
 import argparse
@@ -430,6 +431,9 @@ def draw_frame(view: Any, args: argparse.Namespace, test: Dict[str, Any],
         if not args.no_outline:
             show_lines(view, lines, "outline", (0.25, 0.25, 0.25), 2.0)
         points = [p for line in lines for p in line]
+    notch = cs.notch_polyline(test)
+    if notch is not None:
+        show_lines(view, [notch], "notch", (0.85, 0.1, 0.1), 3.0)
     if not points:
         points = box_corners([-1e-3, 1e-3] * 3)
     if args.no_scale_bar:

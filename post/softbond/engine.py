@@ -20,7 +20,7 @@ library only: drivers that plot import matplotlib themselves.
 """
 
 import fcntl
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Sequence
 import hashlib
 from softbond import repo
 import json
@@ -191,6 +191,16 @@ def load_average():
 # ----------------------------------------------------------------------------
 # Samples
 # ----------------------------------------------------------------------------
+
+def material_options(materials: Optional[Sequence[str]]) -> List[str]:
+    """The words `--material M` of a driver's --material values, a file as its path relative to
+    the repository (for the command line a report gives)."""
+    words = []
+    for m in materials or []:
+        path = os.path.abspath(m)
+        words += ["--material", os.path.relpath(path, REPO) if os.path.exists(path) else m]
+    return words
+
 
 class Sample:
     """A specimen made by make-sample: shape, size, seed and genesis options (a disc's

@@ -601,6 +601,16 @@ def residual_lines(name: str, f: Dict[str, Any]) -> List[str]:
     return out
 
 
+def given_options(a: argparse.Namespace) -> List[str]:
+    """The command-line words of the options given beyond the defaults (the materials, as
+    paths relative to the repository, and the stress lists), for the report's command."""
+    words = sb.material_options(a.material)
+    for name in ("confining", "extension"):
+        if getattr(a, name):
+            words += ["--" + name, getattr(a, name)]
+    return words
+
+
 def report(a: argparse.Namespace, fit_rows: Sequence[Dict[str, Any]],
            fits: Dict[str, Dict[str, Any]], verdicts: Sequence[Tuple[str, Tuple[str, str]]],
            pictures: Dict[str, List[Tuple[str, float, str]]],
@@ -612,7 +622,8 @@ def report(a: argparse.Namespace, fit_rows: Sequence[Dict[str, Any]],
              "`post/softbond/envelope_fit.py` (Hoek-Brown by Hoek's regression; Mohr-Coulomb with "
              "a tension cut-off, ω = σ1*/UTS where the cut-off meets the line); ± is the "
              "standard deviation of the per-seed fits." % (
-                 " ".join([PROG, "--study", a.study, "--scale", a.scale, "--seeds", str(a.seeds)]),
+                 " ".join([PROG, "--study", a.study, "--scale", a.scale, "--seeds", str(a.seeds)]
+                          + given_options(a)),
                  a.scale, a.seeds, len(rows), sum(1 for r in rows if r["reason"])), ""]
     lines += fits_table(fit_rows) + [""]
     lines += ["## The paper's claims", "", "| claim | verdict | measured |", "|---|---|---|"]

@@ -290,7 +290,8 @@ def report(a: argparse.Namespace, rows: Sequence[Dict[str, Any]], uts: Dict[str,
              "ahead of the notch tip within half the ligament of the notch plane (length: 90th "
              "percentile ahead of the tip; width: 5-95 %% range across). Irwin's length uses the "
              "UTS of the envelope study (out/envelope/results.csv) where it is there."
-             % (PROG, a.tests, a.scale, a.sizes, a.seeds, a.notch), ""]
+             % (" ".join([PROG] + sb.material_options(a.material)), a.tests, a.scale, a.sizes,
+                a.seeds, a.notch), ""]
     if a.scale == "series":
         lines += ["Series: every specimen %g mm thick; SCB D = 72 mm x1 to x8, beam W = 10 mm "
                   "x1 to x8 (length 5 W, span 4 W)." % (1e3 * SERIES_THICKNESS), ""]

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "physics/lab_test_rule.h"
@@ -138,9 +139,8 @@ TEST(LabTestRule, StopWaitsUntilTheStrainHasPassedThePeakByTheMargin) {
   EXPECT_EQ(at, 7u);
 }
 
-TEST(LabTestRule, StopNeedsTheCracksOfTheRule) {
-  LabStopRule rule = rule_with_hard_stop(100);
-  rule.mincracks = 1;
+// A state whose peak 4 (stress = strain = 1, 2, 3, 4) counts, and a check well below it.
+std::pair<LabState, LabCheck> peak_then_drop() {
   LabState s;
   for (double stress : {1.0, 2.0, 3.0, 4.0}) {
     LabCheck c;
@@ -150,6 +150,13 @@ TEST(LabTestRule, StopNeedsTheCracksOfTheRule) {
   LabCheck below;
   below.strain = 5;
   below.stress = 1;
+  return {s, below};
+}
+
+TEST(LabTestRule, StopNeedsTheCracksOfTheRule) {
+  LabStopRule rule = rule_with_hard_stop(100);
+  rule.mincracks = 1;
+  auto [s, below] = peak_then_drop();
   EXPECT_FALSE(lab_past_peak(rule, s, below));
   below.cracks = 1;
   EXPECT_TRUE(lab_past_peak(rule, s, below));
@@ -161,15 +168,7 @@ TEST(LabTestRule, StopNeedsTheZoneCracksOfTheRule) {
   LabStopRule rule = rule_with_hard_stop(100);
   rule.mincracks = 1;
   rule.zonecracks = 1;
-  LabState s;
-  for (double stress : {1.0, 2.0, 3.0, 4.0}) {
-    LabCheck c;
-    c.stress = c.strain = stress;
-    lab_update_peak(s, c);
-  }
-  LabCheck below;
-  below.strain = 5;
-  below.stress = 1;
+  auto [s, below] = peak_then_drop();
   below.cracks = 3;
   EXPECT_FALSE(lab_past_peak(rule, s, below));
   below.zone_cracks = 1;

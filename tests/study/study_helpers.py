@@ -17,6 +17,16 @@ def run_driver(command, args, timeout=900):
     return proc.returncode, proc.stdout
 
 
+def assert_refused(test, command, cases, prefix="", timeout=900):
+    """For each (args, message) of cases: `command` with args exits with code 2 and prints
+    prefix + message."""
+    for args, message in cases:
+        with test.subTest(args=args):
+            rc, text = run_driver(command, list(args), timeout=timeout)
+            test.assertEqual(rc, 2, (args, text))
+            test.assertIn(prefix + message, text)
+
+
 def read_rows(path):
     with open(path) as f:
         return list(csv.DictReader(f))

@@ -11,7 +11,7 @@ import os
 import shutil
 import unittest
 
-from study_helpers import REPO, run_driver, temp_dir
+from study_helpers import REPO, assert_refused, run_driver, temp_dir
 
 DRIVER = "examples/benchmark/run"
 EXE = os.environ.get("SOFTBOND_EXECUTABLE", os.path.join(REPO, "build", "liggghts-softbond"))
@@ -173,10 +173,7 @@ class BenchmarkRejectsBadArguments(unittest.TestCase):
                   "accepted; accepted: an executable file"),
                  (["--against", EXE, "--peers"], "--against times two builds only"),
                  (["--no-such-option"], "unrecognized arguments: --no-such-option"))
-        for args, message in cases:
-            rc, text = run_driver(DRIVER, args)
-            self.assertEqual(rc, 2, (args, text))
-            self.assertIn("softbond benchmark: error: " + message, text)
+        assert_refused(self, DRIVER, cases, "softbond benchmark: error: ")
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ import json
 import os
 import unittest
 
-from study_helpers import run_driver, temp_dir
+from study_helpers import assert_refused, run_driver, temp_dir
 
 DRIVER = "bin/softbond calibrate"
 REACHABLE = ["--E", "15.05e9", "--nu", "0.2953", "--uts", "6.965e6", "--ratio", "8.10"]
@@ -89,13 +89,10 @@ class CalibrationOnATinySpecimen(unittest.TestCase):
         self.assertIn("NOT", open(os.path.join(out, "material.in")).readline())
 
     def test_bad_arguments_stop_before_any_run(self):
-        for args, words in ((["--E", "1"], "--E 1 is outside"),
-                            (["--ucs", "80e6"], "--ucs alone"),
-                            (["--E", "17e9", "--budget", "0"], "--budget 0"),
-                            (["--E", "17e9", "--start", "/nonexistent.in"], "no such file")):
-            rc, text = run_driver(DRIVER, args, timeout=60)
-            self.assertEqual(rc, 2, text)
-            self.assertIn(words, text)
+        assert_refused(self, DRIVER, ((["--E", "1"], "--E 1 is outside"),
+                                            (["--ucs", "80e6"], "--ucs alone"),
+                                            (["--E", "17e9", "--budget", "0"], "--budget 0"),
+                                            (["--E", "17e9", "--start", "/nonexistent.in"], "no such file")), timeout=60)
 
 
 if __name__ == "__main__":

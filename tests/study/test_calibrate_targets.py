@@ -21,7 +21,7 @@ import math
 import os
 import unittest
 
-from study_helpers import run_driver, temp_dir
+from study_helpers import assert_refused, run_driver, temp_dir
 
 from softbond import calibrate as cal
 from softbond import calibrate_targets as extra
@@ -76,19 +76,18 @@ def calibrate_synthetic(argv, model, budget=12):
 
 class BadArgumentsAreRejected(unittest.TestCase):
     def test_each_bad_option_is_named_with_its_value(self):
-        for args, words in ((["--kic=-1e6"], "--kic -1e+06 is outside the accepted range"),
-                            (["--phi", "0"], "--phi 0 is outside the accepted range (0, 90)"),
-                            (["--phi", "95"], "--phi 95 is outside the accepted range (0, 90)"),
-                            (["--kic", "1e6", "--kic-test", "brazil"],
-                             "--kic-test brazil is not accepted; accepted: scb | beam"),
-                            (["--phi", "30", "--phi-by", "kappa"],
-                             "--phi-by kappa is not accepted; accepted: varpi | mu"),
-                            (["--phi", "30", "--phi-confining", "0"], "--phi-confining 0: needs"),
-                            (["--phi", "30", "--phi-confining", "10,x"], "--phi-confining 10,x"),
-                            (["--kic", "1e6", "--kic-size", "0.001"], "--kic-size 0.001 is outside")):
-            rc, text = run_driver(DRIVER, ["calibrate"] + BASE + args, timeout=60)
-            self.assertEqual(rc, 2, text)
-            self.assertIn("softbond calibrate: error: " + words, text)
+        cases = ((["--kic=-1e6"], "--kic -1e+06 is outside the accepted range"),
+                 (["--phi", "0"], "--phi 0 is outside the accepted range (0, 90)"),
+                 (["--phi", "95"], "--phi 95 is outside the accepted range (0, 90)"),
+                 (["--kic", "1e6", "--kic-test", "brazil"],
+                  "--kic-test brazil is not accepted; accepted: scb | beam"),
+                 (["--phi", "30", "--phi-by", "kappa"],
+                  "--phi-by kappa is not accepted; accepted: varpi | mu"),
+                 (["--phi", "30", "--phi-confining", "0"], "--phi-confining 0: needs"),
+                 (["--phi", "30", "--phi-confining", "10,x"], "--phi-confining 10,x"),
+                 (["--kic", "1e6", "--kic-size", "0.001"], "--kic-size 0.001 is outside"))
+        assert_refused(self, DRIVER, [(["calibrate"] + BASE + a, w) for a, w in cases],
+                       "softbond calibrate: error: ", timeout=60)
 
 
 class UpdateOnSyntheticResponses(unittest.TestCase):

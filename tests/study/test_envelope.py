@@ -8,7 +8,7 @@ import csv
 import os
 import unittest
 
-from study_helpers import run_driver, temp_dir
+from study_helpers import assert_refused, run_driver, temp_dir
 
 DRIVER = "bin/softbond envelope"
 ARGS = ["--scale", "tiny", "--seeds", "1", "--material", "table1", "--confining", "0,10",
@@ -63,14 +63,11 @@ class EnvelopeStudyOnATinySpecimen(unittest.TestCase):
         self.assertEqual(open(os.path.join(self.out, "results.csv")).read(), before)
 
     def test_bad_arguments_stop_naming_them(self):
-        for args, words in ((["--study", "x"], "--study x is not accepted"),
-                            (["--confining", "0,abc"], "--confining 0,abc"),
-                            (["--extension", "-5"], "-5 is outside the accepted range"),
-                            (["--seeds", "0"], "--seeds 0"),
-                            (["--material", "/nonexistent.in"], "no such file")):
-            rc, text = run_driver(DRIVER, args, timeout=60)
-            self.assertEqual(rc, 2, text)
-            self.assertIn(words, text)
+        assert_refused(self, DRIVER, ((["--study", "x"], "--study x is not accepted"),
+                                            (["--confining", "0,abc"], "--confining 0,abc"),
+                                            (["--extension", "-5"], "-5 is outside the accepted range"),
+                                            (["--seeds", "0"], "--seeds 0"),
+                                            (["--material", "/nonexistent.in"], "no such file")), timeout=60)
 
 
 if __name__ == "__main__":

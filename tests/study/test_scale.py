@@ -8,7 +8,7 @@ import os
 import shutil
 import unittest
 
-from study_helpers import run_driver, temp_dir
+from study_helpers import assert_refused, run_driver, temp_dir
 
 DRIVER = "examples/scale/run"
 MIB = 2 ** 20
@@ -153,10 +153,7 @@ class ScaleRejectsBadArguments(unittest.TestCase):
                   "accepted; accepted: a directory"),
                  (["--exe", "/nonexistent/liggghts"], "--exe /nonexistent/liggghts is not "
                   "accepted"))
-        for args, message in cases:
-            rc, text = run_driver(DRIVER, args)
-            self.assertEqual(rc, 2, (args, text))
-            self.assertIn("softbond scale: error: " + message, text)
+        assert_refused(self, DRIVER, cases, "softbond scale: error: ")
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ import math
 import os
 import unittest
 
-from study_helpers import run_driver, temp_dir
+from study_helpers import assert_refused, run_driver, temp_dir
 
 DRIVER = "bin/softbond toughness"
 ARGS = ["--scale", "tiny", "--material", "table1", "--seeds", "1"]
@@ -94,14 +94,11 @@ class ToughnessStudyOnTinySpecimens(unittest.TestCase):
         self.assertIn("2 tests, 2 already done, 0 to run", text)
 
     def test_bad_arguments_stop_naming_them(self):
-        for args, words in ((["--tests", "scb,cube"], "--tests scb,cube: cube is not accepted"),
-                            (["--scale", "huge"], "--scale huge is not accepted"),
-                            (["--scale", "tiny", "--sizes", "large"], "--sizes large: large"),
-                            (["--notch", "0.95"], "--notch 0.95 is outside"),
-                            (["--seeds", "0"], "--seeds 0")):
-            rc, text = run_driver(DRIVER, args, timeout=60)
-            self.assertEqual(rc, 2, text)
-            self.assertIn(words, text)
+        assert_refused(self, DRIVER, ((["--tests", "scb,cube"], "--tests scb,cube: cube is not accepted"),
+                                            (["--scale", "huge"], "--scale huge is not accepted"),
+                                            (["--scale", "tiny", "--sizes", "large"], "--sizes large: large"),
+                                            (["--notch", "0.95"], "--notch 0.95 is outside"),
+                                            (["--seeds", "0"], "--seeds 0")), timeout=60)
 
 
 if __name__ == "__main__":

@@ -156,6 +156,8 @@ void FixSoftbondBonds::expect_install(double gap_factor) {
 
 double FixSoftbondBonds::extend_cut_ghost() { return std::max(bond_reach_m_, install_reach_m_); }
 
+void FixSoftbondBonds::post_run() { store_contact_history(); }
+
 void FixSoftbondBonds::setup_pre_neighbor() { refresh(); }
 void FixSoftbondBonds::pre_neighbor() { refresh(); }
 
@@ -720,6 +722,11 @@ void FixSoftbondBonds::end_of_step() {
 // it, so they would hold the friction history of the last neighbour-list rebuild. Filling the
 // arrays here, just before such a file is written, changes nothing else: the pair loop keeps
 // using the neighbour lists, and the next rebuild fills the arrays again.
+//
+// At the end of a run the same copy keeps the friction springs through the commands that
+// move atoms between ranks or renumber them before the next run (change_box, displace_atoms,
+// delete_atoms): the springs then travel with their atoms, where LIGGGHTS would otherwise
+// copy them at the next set-up from the neighbour list by stale local indices.
 void FixSoftbondBonds::store_contact_history() {
   for (int f = 0; f < modify->nfix; ++f)
     if (std::strcmp(modify->fix[f]->style, "contacthistory") == 0) modify->fix[f]->pre_exchange();

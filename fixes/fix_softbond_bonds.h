@@ -54,6 +54,7 @@ class FixSoftbondBonds : public LAMMPS_NS::Fix {
   ~FixSoftbondBonds() override;
   int setmask() override;
   void init() override;
+  void post_run() override;
   void setup_pre_neighbor() override;
   void pre_neighbor() override;
   void setup_pre_force(int vflag) override;

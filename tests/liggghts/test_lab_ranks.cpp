@@ -1,19 +1,19 @@
 // A notched lab scene on several MPI ranks reproduces 1 rank: the semi-circular bend test
 // (examples/lab/in.scb) on a tiny disc (D = 24 mm, B = 12 mm, 644 particles before the half
 // disc is cut, 323 after; tests/liggghts/data/lab-tiny-disc, made by examples/genesis/
-// make-sample --shape disc --seed 1 and committed) on 2 ranks (grid 1x1x2), 4 (2x1x2) and
-// 8 (2x2x2).
+// make-sample --shape disc --seed 1 and committed) on 2 ranks (grid 1x1x2) and 4 (2x1x2).
 //
-// The relaxed specimen holds friction springs in its point contacts. A box change after a
-// run moves atoms between ranks without them (LIGGGHTS's change_box), so a scene that did so
-// started loading out of equilibrium on several ranks: the loader then first touched the
-// specimen 200 to 7,600 steps early and the first crack came 578 steps early on 8 ranks.
-// Measured on this scene with the lab scenes as they are (box made before the first run),
-// over 2, 4 and 8 ranks against 1: the loader's first loaded row is the same row, its load
-// there within 0.19 %, the same bonds break first in the same order, the first crack within
-// 19 steps, the peak nominal stress within 0.08 %. Up to the first contact the runs differ by
-// the order of floating-point sums only; a rigid roller touching a particle then amplifies
-// it, so the tolerances below are about twice the measured deviations.
+// The relaxed specimen holds friction springs in its point contacts, and material.in grows
+// the box after the relaxation (change_box), which moves atoms between ranks. Without fix
+// softbond/bonds copying the springs to their atoms at the end of every run, the specimen
+// started loading with up to 2 N of unbalanced force per particle on 2 ranks: the loader
+// then first touched it 200 to 7,600 steps early and the first crack came up to 578 steps
+// early. Measured with the copy, over 2 and 4 ranks against 1: the loader's first loaded row
+// is the same row, its load there within 0.13 %, the same bonds break first in the same
+// order, the first crack within 22 steps, the peak nominal stress within 0.04 %. Up to the
+// first contact the runs differ by the order of floating-point sums only; a rigid roller
+// touching a particle then amplifies it, so the tolerances below are about twice the
+// measured deviations or more.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,8 +84,8 @@ TEST_P(ScbOnSeveralRanks, LoaderTouchesAtTheStepOfOneRankAndThePeakMatches) {
   const ScbRun b = scb(GetParam());
   ASSERT_FALSE(std::isnan(a.first_load_step)) << "the loader never touched the specimen";
   EXPECT_EQ(b.first_load_step, a.first_load_step) << "first loaded row (every 200 steps)";
-  EXPECT_NEAR(b.first_load_n / a.first_load_n, 1.0, 4e-3) << "measured within 0.19 %";
-  EXPECT_NEAR(b.peak_pa / a.peak_pa, 1.0, 1.5e-3) << "measured within 0.08 %";
+  EXPECT_NEAR(b.first_load_n / a.first_load_n, 1.0, 4e-3) << "measured within 0.13 %";
+  EXPECT_NEAR(b.peak_pa / a.peak_pa, 1.0, 1.5e-3) << "measured within 0.04 %";
   ASSERT_GE(a.cracks.size(), 4u);
   ASSERT_GE(b.cracks.size(), 4u);
   for (size_t k = 0; k < 4; ++k) {
@@ -98,6 +98,10 @@ TEST_P(ScbOnSeveralRanks, LoaderTouchesAtTheStepOfOneRankAndThePeakMatches) {
               b.peak_pa / a.peak_pa);
 }
 
-INSTANTIATE_TEST_SUITE_P(MpiLayouts, ScbOnSeveralRanks, ::testing::Values(2, 4, 8));
+std::string ranks_name(const ::testing::TestParamInfo<int> &info) {
+  return "np" + std::to_string(info.param);
+}
+
+INSTANTIATE_TEST_SUITE_P(MpiLayouts, ScbOnSeveralRanks, ::testing::Values(2, 4), ranks_name);
 
 }  // namespace

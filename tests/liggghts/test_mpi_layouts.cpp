@@ -20,6 +20,7 @@
 #include <ostream>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -403,4 +404,27 @@ TEST(Rebalancing, ColumnContinuedOnFourRanksAlongItsAxisKeepsTheCracks) {
   EXPECT_EQ(installed_bonds(p.whole), 1980.0) << "every touching pair of the 432 spheres";
   EXPECT_EQ(max_atoms_per_rank(p.stopped), 288);
   EXPECT_EQ(max_atoms_per_rank(p.continued), 180);
+}
+
+// LIGGGHTS keeps the point contacts' friction springs in the neighbour list between runs and
+// copies them to the atoms at the next set-up by local index; change_box moves atoms between
+// ranks in between. Fix softbond/bonds copies them at the end of every run, so they travel
+// with their atoms (block_moveafter.in). Without that copy the sum of |f| at the set-up after
+// the box change differs by 3.5e-4 of itself on 2 ranks (measured); with it the two sums are
+// the same forces summed in another order (1e-12: 500 terms of round-off 1e-16).
+TEST(AtomsMovedBetweenRuns, BoxChangeOnRanksSplitAlongZKeepsTheFrictionSprings) {
+  for (const int np : {1, 2}) {
+    const SceneRun run =
+        run_scene("block.in", {{"mode", "moveafter"}, {"pz", np == 1 ? "*" : "2"}}, np);
+    ASSERT_EQ(run.exit_code, 0) << run.screen.substr(0, 3000);
+    std::vector<double> sums;
+    for (const std::string &line : softbond_test::thermo_lines(run.screen)) {
+      std::istringstream s(line);
+      double step = 0.0, atoms = 0.0, fsum = 0.0;
+      if (s >> step >> atoms >> fsum && step == 400.0) sums.push_back(fsum);
+    }
+    ASSERT_EQ(sums.size(), 2u) << "end of the first run, set-up of the second";
+    EXPECT_GT(sums[0], 1.0) << "the contacts and bonds carry load";
+    EXPECT_NEAR(sums[1] / sums[0], 1.0, 1e-12) << np << " rank(s)";
+  }
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -23,7 +24,10 @@ std::string num(double v) {
 
 static std::string test_dir_name() {
   const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "scene";
+  // Outside a test (a suite's set-up), the process ID: CTest runs the tests of a suite as
+  // separate processes side by side, each with its own set-up.
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name()
+                          : "suite-setup-" + std::to_string(getpid());
   for (char &c : name)
     if (c == '/') c = '_';
   return name;

@@ -32,7 +32,9 @@ class AttributionOnATinySpecimen(unittest.TestCase):
                 ucs, uts = num(r, "ucs_mpa"), num(r, "uts_mpa")
                 self.assertGreater(ucs, 0.0)
                 self.assertGreater(uts, 0.0)
-                self.assertAlmostEqual(num(r, "ratio"), ucs / uts, delta=1e-6 * ucs / uts)
+                # results.csv holds 6 significant digits (engine.write_csv): the ratio and the
+                # two strengths are each rounded by up to 5e-6 of themselves, 1.5e-5 together.
+                self.assertAlmostEqual(num(r, "ratio"), ucs / uts, delta=1.5e-5 * ucs / uts)
 
     def test_the_bending_shares_are_shares(self):
         for r in self.rows:

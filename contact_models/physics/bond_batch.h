@@ -6,10 +6,10 @@
 // by 180 degrees. A lane outside that case is flagged (elastic = 0) and its history is left as it
 // was, for the caller to run the scalar bond_step() on it; so softening, breaks and their records
 // have one implementation only. The pair frame and the loads are the functions of
-// pair_kinematics.h, the section that of bond_section.h. The tests of the elastic branch and
-// of Eqs. 1 and 2 (bond_failure.h, normal_softening.h) are multiplied out by the positive
-// stiffnesses and section properties, so that a lane divides only to normalise n, to turn the
-// frame and for k_l = Ebar A / L. The rotation, projection and springs are the formulas of
+// pair_kinematics.h, the section that of bond_section.h, the failure tests the division-free
+// forms of Eqs. 1 and 2 in bond_failure.h, and the elastic branch delta_n <= F_max/k_l is tested
+// as k_l delta_n <= F_max, so that a lane divides only to normalise n, to turn the frame and for
+// k_l = Ebar A / L. The rotation, projection and springs are the formulas of
 // frame_rotation.h, frame_projection.h, bond_shear.h and bond_moments.h on Vec3 in their order of
 // operations, since GCC 12 does not vectorize the lane loop when it passes local double[3] arrays
 // to those ("no vectype"); a lane therefore agrees with bond_step() up to floating-point
@@ -203,24 +203,16 @@ inline void bond_batch_elastic_step(BondLanes &b, const BondColumns &h, double d
       mt = h.twist_moment_Nm[l] - kt * dot(dtheta, n);
       mb = in_plane_spring(turn(lane(h.bend_moment_Nm, l)), kb, dtheta, n);
     }
-    // Eq. 1 and Eq. 2 must both stay unmet, multiplied out so that the lanes divide by
-    // nothing (an elastic lane has k_l > 0, so k_b, A and J > 0 too):
-    //   Eq. 1 with theta = |Mb|/k_b and Eq. 3's delta_c = F_max (1 + chi)/k_l, times k_l k_b:
-    //     k_b k_l delta_n + beta Rbar k_l |Mb| >= k_b F_max (1 + chi);
-    //   Eq. 2, tau = |Fs|/A + beta |Mt| Rbar/J, times A J: |Fs| J + beta |Mt| Rbar A >= tau_c A J,
-    //     with Coulomb's tau_c - min(Fb_n/A, sigma_c) tan(phi) times A: tau_c A - min(Fb_n,
-    //     F_max) tan(phi).
-    const double mb_abs = std::sqrt(dot(mb, mb));
-    const bool tensile =
-        kb * force_n + k.beta * k.radius_m * kn * mb_abs >= kb * f_max * (1.0 + k.chi);
+    // Eq. 1 and Eq. 2 must both stay unmet (their division-free forms, bond_failure.h).
+    const bool tensile = tensile_failure_multiplied(force_n, std::sqrt(dot(mb, mb)), kn, kb,
+                                                    k.radius_m, k.beta, f_max, k.chi);
     bool shear = false;
     if (ShearFailure) {
-      const double j = k.polar_m4;
-      const double tau_aj = std::sqrt(dot(fs, fs)) * j + k.beta * std::fabs(mt) * k.radius_m * area;
       const double strength_a =
-          Coulomb ? h.tau_c_Pa[l] * area - (force_n < f_max ? force_n : f_max) * k.tan_phi
+          Coulomb ? shear_strength_times_area_N(h.tau_c_Pa[l], force_n, area, k.tan_phi, f_max)
                   : h.tau_c_Pa[l] * area;
-      shear = tau_aj >= strength_a * j;
+      shear = shear_failure_multiplied(std::sqrt(dot(fs, fs)), mt, area, k.radius_m, k.polar_m4,
+                                       k.beta, strength_a);
     }
     b.elastic[l] = intact & rotation_ok & on_elastic_branch & !tensile & !shear;
     // The updated history into every lane, the old one kept aside: plain stores, which the

@@ -5,9 +5,11 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -137,6 +139,18 @@ std::vector<Crack> read_cracks(const std::string &path) {
     out.emplace_back(long(r[t.col("step")]), int(r[t.col("id1")]), int(r[t.col("id2")]),
                      int(r[t.col("mode")]));
   return out;
+}
+
+double json_number(const std::string &text, const std::string &key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\"\\s*:\\s*([-+0-9.eE]+)");
+  return std::regex_search(text, m, re) ? std::stod(m[1]) : NAN;
+}
+
+std::string json_string(const std::string &text, const std::string &key) {
+  std::smatch m;
+  const std::regex re("\"" + key + "\"\\s*:\\s*\"([^\"]*)\"");
+  return std::regex_search(text, m, re) ? std::string(m[1]) : "";
 }
 
 std::vector<std::string> thermo_lines(const std::string &log_text) {

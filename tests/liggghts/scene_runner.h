@@ -29,6 +29,11 @@ std::vector<std::vector<double>> read_table(const std::string &path);
 
 std::string read_text(const std::string &path);
 
+// A number or a string member of a flat JSON object (test.json, stop.json, summary.json):
+// NaN or "" if absent or null.
+double json_number(const std::string &text, const std::string &key);
+std::string json_string(const std::string &text, const std::string &key);
+
 // A CSV file with a header row (e.g. the crack table of fix softbond/cracks).
 struct CsvTable {
   std::vector<std::string> header;

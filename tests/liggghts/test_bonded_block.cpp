@@ -168,7 +168,8 @@ TEST(BondedBlock, RestartMidRunNeitherLosesNorRepeatsCracksAndKeepsForces) {
 // LIGGGHTS's contact history did, in compression (bonded neighbours touch: bond, point contact
 // and friction spring on one pair) and in tension (bonds only), with the same platen force.
 TEST(BondedBlock, PullBreaksTheSameBondsAtTheSameStepsAsTheReferenceInCompressionAndTension) {
-  const std::string ref = std::string(SOFTBOND_REPO_DIR) + "/tests/liggghts/data/block-pull-reference/";
+  const std::string ref =
+      std::string(SOFTBOND_REPO_DIR) + "/tests/liggghts/data/block-pull-reference/";
   for (const char *name : {"compression", "tension"}) {
     const char *v = std::string(name) == "tension" ? "0.2" : "-0.2";
     const SceneRun run = block({{"mode", "pull"}, {"steps", "10000"}, {"v", v}});

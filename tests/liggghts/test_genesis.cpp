@@ -57,8 +57,8 @@ Genesis make_sample(const std::string &tag, const std::string &args) {
   Genesis g;
   g.dir = test_dir(tag);
   const std::string cmd = "SOFTBOND_EXECUTABLE='" + std::string(SOFTBOND_EXECUTABLE) + "' '" +
-                          kMakeSample + "' " + args + " --out '" + g.dir + "/sample' > '" +
-                          g.dir + "/screen.txt' 2>&1";
+                          kMakeSample + "' " + args + " --out '" + g.dir + "/sample' > '" + g.dir +
+                          "/screen.txt' 2>&1";
   const int status = std::system(cmd.c_str());
   g.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   g.screen = read_text(g.dir + "/screen.txt");
@@ -143,9 +143,9 @@ std::vector<Sphere> read_spheres(const std::string &path) {
 // Contacts counted here, independently of make-sample (all pairs, O(N^2)).
 struct Network {
   int n = 0;
-  int contacts = 0;         // ball-ball pairs with d < R1 + R2
-  int near_pairs = 0;       // pairs with d - (R1 + R2) <= gap (R1 + R2)/2
-  double z_no_floaters = 0; // Z among particles with >= 3 contacts (ball + wall)
+  int contacts = 0;          // ball-ball pairs with d < R1 + R2
+  int near_pairs = 0;        // pairs with d - (R1 + R2) <= gap (R1 + R2)/2
+  double z_no_floaters = 0;  // Z among particles with >= 3 contacts (ball + wall)
 };
 
 // Cylinder vessel of radius Rv, z in [-H/2, H/2]: wall contacts where the
@@ -167,8 +167,8 @@ Network count_network(const std::vector<Sphere> &p, double Rv, double H, double 
     }
   std::vector<bool> keep(p.size());
   for (size_t i = 0; i < p.size(); ++i) {
-    const int walls = (Rv - std::hypot(p[i].x, p[i].y) < p[i].r) +
-                      (p[i].z + 0.5 * H < p[i].r) + (0.5 * H - p[i].z < p[i].r);
+    const int walls = (Rv - std::hypot(p[i].x, p[i].y) < p[i].r) + (p[i].z + 0.5 * H < p[i].r) +
+                      (0.5 * H - p[i].z < p[i].r);
     keep[i] = static_cast<int>(nbr[i].size()) + walls >= 3;
   }
   int kept = 0, ends = 0;
@@ -208,8 +208,7 @@ TEST(Genesis, TinyCylinderMeetsTargetsAndIsDeterministic) {
   EXPECT_TRUE(da == read_text(b.dir + "/sample/sample.data"))
       << "same seed, same layout: sample.data must be identical";
   // another seed gives another sample
-  const Genesis c = make_sample(
-      "c", "--shape cylinder --diameter 0.014 --height 0.028 --seed 8");
+  const Genesis c = make_sample("c", "--shape cylinder --diameter 0.014 --height 0.028 --seed 8");
   ASSERT_EQ(c.exit_code, 0) << c.screen;
   EXPECT_FALSE(da == read_text(c.dir + "/sample/sample.data"));
 }
@@ -222,8 +221,8 @@ TEST(Genesis, TinyDisc) {
 }
 
 TEST(Genesis, TinyPrism) {
-  const Genesis g = make_sample(
-      "prism", "--shape prism --width 0.012 --depth 0.012 --height 0.024 --seed 7");
+  const Genesis g =
+      make_sample("prism", "--shape prism --width 0.012 --depth 0.012 --height 0.024 --seed 7");
   expect_valid_sample(g, {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"});
 }
 
@@ -270,8 +269,7 @@ TEST(Genesis, BadOptionsNameOptionValueAndRange) {
 // sample.data, the Love contact stress against the wall stress LIGGGHTS
 // measured, the residual stress after bonding, and live progress lines.
 TEST(Genesis, ReportsNetworkCountedFromSampleDataAndProgressAsItHappens) {
-  const Genesis g =
-      make_sample("net", "--shape cylinder --diameter 0.014 --height 0.028 --seed 9");
+  const Genesis g = make_sample("net", "--shape cylinder --diameter 0.014 --height 0.028 --seed 9");
   ASSERT_EQ(g.exit_code, 0) << g.screen;
   const std::string &j = g.json;
   const auto p = read_spheres(g.dir + "/sample/sample.data");
@@ -314,13 +312,14 @@ TEST(Genesis, ReportsNetworkCountedFromSampleDataAndProgressAsItHappens) {
 }
 
 // --servo porosity holds the porosity at the target: within +-0.005 (the
-// servo's acceptance band of examples/genesis/README.md) measured from sample.data with overlaps subtracted, and
-// within the servo's own --porosity-tol (0.002) on the sphere volume alone.
-// A frictionless packing that dense carries hundreds of MPa: when the bonded
-// specimen is released, its bonds break, and make-sample says so (exit 4).
+// servo's acceptance band of examples/genesis/README.md) measured from sample.data with overlaps
+// subtracted, and within the servo's own --porosity-tol (0.002) on the sphere volume alone. A
+// frictionless packing that dense carries hundreds of MPa: when the bonded specimen is released,
+// its bonds break, and make-sample says so (exit 4).
 TEST(Genesis, PorosityServoReachesTargetOnTinyCylinder) {
-  const Genesis g = make_sample("por", "--shape cylinder --diameter 0.014 --height 0.028 "
-                                       "--seed 7 --servo porosity --porosity 0.37");
+  const Genesis g = make_sample("por",
+                                "--shape cylinder --diameter 0.014 --height 0.028 "
+                                "--seed 7 --servo porosity --porosity 0.37");
   ASSERT_EQ(g.exit_code, 4) << g.screen;
   EXPECT_NE(g.screen.find("broke while the bonded specimen relaxed"), std::string::npos)
       << g.screen;

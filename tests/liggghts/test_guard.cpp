@@ -15,9 +15,9 @@
 
 #include "scene_runner.h"
 
-using softbond_test::num;
 using softbond_test::count_lines_starting_with;
 using softbond_test::error_line;
+using softbond_test::num;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
 using softbond_test::Vars;
@@ -25,7 +25,6 @@ using softbond_test::Vars;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
 
 double printed_critical_step(const std::string &screen) {
   std::smatch m;
@@ -76,8 +75,8 @@ TEST(Guard, DtSafetyActionWarnRunsOnAndTheDivergedRunStopsNamingTheStepOfTheLoss
                                               {"extra", "dtSafetyAction warn"}});
   EXPECT_NE(run.screen.find("WARNING: cohesion softbond: timestep"), std::string::npos);
   // Measured: the block flies apart within the first 100 steps (72 of 108 lost).
-  expect_error_naming(run, {"fix softbond/guard: step 100", "atoms lost", "of 108",
-                            "thermo_modify lost"});
+  expect_error_naming(
+      run, {"fix softbond/guard: step 100", "atoms lost", "of 108", "thermo_modify lost"});
   EXPECT_EQ(count_lines_starting_with(run.screen, "Loop time"), 1) << "only run 0 finished";
 }
 

@@ -17,8 +17,8 @@
 
 #include "scene_runner.h"
 
-using softbond_test::read_csv;
 using softbond_test::num;
+using softbond_test::read_csv;
 using softbond_test::read_table;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
@@ -153,10 +153,10 @@ std::vector<Preset> presets() {
   const std::string path = std::string(SOFTBOND_REPO_DIR) + "/examples/accuracy-cost/presets.csv";
   std::ifstream in(path);
   std::string line;
-  if (!in || !std::getline(in, line) ||
-      line != "name,rate_per_s,dt_fraction,alpha,rotation")
-    return {{"unreadable", 0.0, "", path + ": missing or not 'name,rate_per_s,dt_fraction,"
-                                             "alpha,rotation'"}};
+  if (!in || !std::getline(in, line) || line != "name,rate_per_s,dt_fraction,alpha,rotation")
+    return {{"unreadable", 0.0, "",
+             path + ": missing or not 'name,rate_per_s,dt_fraction,"
+                    "alpha,rotation'"}};
   std::vector<Preset> out;
   while (std::getline(in, line)) {
     std::stringstream row(line);
@@ -206,9 +206,9 @@ Vars with_rotation(Vars vars, const Preset &p) {
 // The preset's time step for a pair of radii r1, r2 [m]: its fraction of the
 // critical step the model prints for that pair.
 double preset_dt(const Preset &p, double r1, double r2) {
-  const SceneRun probe =
-      run_scene("two_particle.in", with_rotation({{"motion", "hold"}, {"steps", "0"},
-                                                  {"r1", num(r1)}, {"r2", num(r2)}}, p));
+  const SceneRun probe = run_scene(
+      "two_particle.in",
+      with_rotation({{"motion", "hold"}, {"steps", "0"}, {"r1", num(r1)}, {"r2", num(r2)}}, p));
   const double crit = printed_critical_step(probe.screen);
   EXPECT_GT(crit, 0.0) << probe.screen.substr(0, 3000);
   return p.dt_fraction * crit;
@@ -229,9 +229,12 @@ TEST_P(AtPresetTimeStep, PullsBreakInTensionOnTheEnvelopeForEverySofteningCoeffi
     SCOPED_TRACE("chi = " + num(chi) + ", dt = " + num(step) + " s");
     // delta_c is reached in ~1e4 steps, whatever the step
     const double rate = pull_rate(chi, R, R) * dt / step;
-    const Outcome o = run_case(with_rotation({{"motion", "pull"}, {"chi", num(chi)},
-                                              {"dt", num(step)}, {"rate", num(rate)},
-                                              {"steps", "12000"}}, p));
+    const Outcome o = run_case(with_rotation({{"motion", "pull"},
+                                              {"chi", num(chi)},
+                                              {"dt", num(step)},
+                                              {"rate", num(rate)},
+                                              {"steps", "12000"}},
+                                             p));
     ASSERT_TRUE(all_finite(o.rows));
     EXPECT_EQ(o.n_cracks, 1) << "exactly one recorded break";
     EXPECT_EQ(o.mode, 1) << "tensile (Eq. 1)";
@@ -251,15 +254,21 @@ TEST_P(AtPresetTimeStep, ExtremeStrengthRatiosBreakInTheirModesWithoutNaN) {
   const double step = preset_dt(p, 1e-3, 1e-3);
   // the same sliding distances as the fixed-step cases above (rate x steps x 1e-7 s)
   const auto steps = [&](double n) { return num(std::ceil(n * dt / step)); };
-  const Outcome tiny = run_case(with_rotation(
-      {{"motion", "shear"}, {"tau", "1.5e5"}, {"dt", num(step)}, {"steps", steps(2000)},
-       {"rate", "0.01"}}, p));
+  const Outcome tiny = run_case(with_rotation({{"motion", "shear"},
+                                               {"tau", "1.5e5"},
+                                               {"dt", num(step)},
+                                               {"steps", steps(2000)},
+                                               {"rate", "0.01"}},
+                                              p));
   ASSERT_TRUE(all_finite(tiny.rows));
   EXPECT_EQ(tiny.n_cracks, 1);
   EXPECT_EQ(tiny.mode, 2) << "tau/sigma = 0.01: shear (Eq. 2)";
-  const Outcome huge = run_case(with_rotation(
-      {{"motion", "shear"}, {"tau", "1.5e10"}, {"dt", num(step)}, {"steps", steps(30000)},
-       {"rate", "0.1"}}, p));
+  const Outcome huge = run_case(with_rotation({{"motion", "shear"},
+                                               {"tau", "1.5e10"},
+                                               {"dt", num(step)},
+                                               {"steps", steps(30000)},
+                                               {"rate", "0.1"}},
+                                              p));
   ASSERT_TRUE(all_finite(huge.rows));
   EXPECT_EQ(huge.n_cracks, 1);
   EXPECT_EQ(huge.mode, 1) << "tau/sigma = 1000: tension";
@@ -268,9 +277,12 @@ TEST_P(AtPresetTimeStep, ExtremeStrengthRatiosBreakInTheirModesWithoutNaN) {
 TEST_P(AtPresetTimeStep, OneToTenRadiusPairFollowsItsEnvelopeAndBreaksInTension) {
   const Preset &p = GetParam();
   const double r1 = 1e-3, r2 = 1e-4, chi = 6.67, step = preset_dt(p, r1, r2);
-  const Outcome o = run_case(with_rotation(
-      {{"motion", "pull"}, {"r2", "1e-4"}, {"dt", num(step)}, {"steps", "12000"},
-       {"rate", num(pull_rate(chi, r1, r2) * dt / step)}}, p));
+  const Outcome o = run_case(with_rotation({{"motion", "pull"},
+                                            {"r2", "1e-4"},
+                                            {"dt", num(step)},
+                                            {"steps", "12000"},
+                                            {"rate", num(pull_rate(chi, r1, r2) * dt / step)}},
+                                           p));
   ASSERT_TRUE(all_finite(o.rows));
   EXPECT_EQ(o.n_cracks, 1);
   EXPECT_EQ(o.mode, 1);
@@ -299,9 +311,8 @@ TEST_P(AtPresetTimeStep, UndampedBlockEnergyDriftPer1e5StepsIsBoundedAndReported
     drift = std::max(drift, std::fabs(r[5] / rows[0][5] - 1.0));
   }
   RecordProperty("energy_drift_per_1e5_steps", num(drift));
-  std::cout << "[ preset " << p.name << " ] dt = " << p.dt_fraction
-            << " of the critical step " << crit << " s: undamped block energy drift "
-            << 100 * drift << " % per 1e5 steps\n";
+  std::cout << "[ preset " << p.name << " ] dt = " << p.dt_fraction << " of the critical step "
+            << crit << " s: undamped block energy drift " << 100 * drift << " % per 1e5 steps\n";
   // Bounded at 1.25 x the drift measured at this fraction (deterministic on one
   // rank; the 25 % leave room for a compiler's different rounding order over
   // 1e5 steps of 500 spheres).  The drift grows steeply with the step: the

@@ -30,6 +30,7 @@
 
 #include "scene_runner.h"
 
+using softbond_test::json_number;
 using softbond_test::read_text;
 
 namespace fs = std::filesystem;
@@ -87,12 +88,6 @@ LabRun lab_fix_deck(const std::string &name, const std::string &lines) {
       << "variable sa equal 0\nvariable ea equal 1e-6*step\n"
       << lines;
   return run_input(dir, name + ".in", base_args("out"));
-}
-
-double json_number(const std::string &text, const std::string &key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\"\\s*:\\s*([-+0-9.eE]+)");
-  return std::regex_search(text, m, re) ? std::stod(m[1]) : NAN;
 }
 
 bool has(const std::string &text, const std::string &part) {

@@ -26,6 +26,7 @@
 
 namespace {
 
+using softbond_test::json_number;
 using softbond_test::read_cracks;
 using softbond_test::read_csv;
 using softbond_test::read_text;
@@ -36,12 +37,6 @@ using softbond_test::Vars;
 const std::string kRepo = SOFTBOND_REPO_DIR;
 const std::string kLab = kRepo + "/examples/lab";
 const std::string kSample = kRepo + "/tests/liggghts/data/lab-tiny-disc";
-
-double json_number(const std::string &text, const std::string &key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\"\\s*:\\s*([-+0-9.eE]+)");
-  return std::regex_search(text, m, re) ? std::stod(m[1]) : NAN;
-}
 
 struct ScbRun {
   double first_load_step = NAN, first_load_n = NAN, peak_pa = NAN;

@@ -24,6 +24,7 @@
 
 #include "scene_runner.h"
 
+using softbond_test::json_number;
 using softbond_test::read_text;
 using softbond_test::run_scene_in;
 using softbond_test::SceneRun;
@@ -82,9 +83,8 @@ std::string sample(const std::string &name, const std::string &args) {
     if (m == dir) return dir;
   fs::remove_all(dir);
   fs::create_directories(fs::path(dir).parent_path());
-  const std::string cmd = "'" + kRepo + "/bin/softbond' sample " + args +
-                          " --seed 1 --out '" + dir + "' --exe '" + SOFTBOND_EXECUTABLE + "' > '" +
-                          dir + ".log' 2>&1";
+  const std::string cmd = "'" + kRepo + "/bin/softbond' sample " + args + " --seed 1 --out '" +
+                          dir + "' --exe '" + SOFTBOND_EXECUTABLE + "' > '" + dir + ".log' 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir + ".log");
   made.push_back(dir);
   return dir;
@@ -110,15 +110,9 @@ SceneRun lab(const std::string &scene, const std::string &dir, Vars vars, int np
 }
 
 bool analyze(const std::string &run_dir) {
-  const std::string cmd = "'" + kRepo + "/bin/softbond' analyze '" + run_dir +
-                          "' > '" + run_dir + "/analyze.txt' 2>&1";
+  const std::string cmd =
+      "'" + kRepo + "/bin/softbond' analyze '" + run_dir + "' > '" + run_dir + "/analyze.txt' 2>&1";
   return std::system(cmd.c_str()) == 0 && fs::exists(run_dir + "/summary.json");
-}
-
-double json_number(const std::string &text, const std::string &key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\": *([-0-9.eE+]+)");
-  return std::regex_search(text, m, re) ? std::stod(m[1]) : NAN;
 }
 
 }  // namespace

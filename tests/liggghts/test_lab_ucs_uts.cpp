@@ -33,6 +33,8 @@
 
 #include "scene_runner.h"
 
+using softbond_test::json_number;
+using softbond_test::json_string;
 using softbond_test::read_text;
 using softbond_test::run_scene;
 using softbond_test::SceneRun;
@@ -72,19 +74,6 @@ Curve read_curve(const std::string &path) {
     c.shear.push_back(v[6]);
   }
   return c;
-}
-
-// A numeric member of a flat JSON object (NaN if absent or null).
-double json_number(const std::string &text, const std::string &key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\"\\s*:\\s*([-+0-9.eE]+)");
-  return std::regex_search(text, m, re) ? std::stod(m[1]) : NAN;
-}
-
-std::string json_string(const std::string &text, const std::string &key) {
-  std::smatch m;
-  const std::regex re("\"" + key + "\"\\s*:\\s*\"([^\"]*)\"");
-  return std::regex_search(text, m, re) ? std::string(m[1]) : "";
 }
 
 class LabTest : public ::testing::Test {

@@ -192,15 +192,17 @@ TEST(TwoParticleBond, BreakStepIsTheSameOnTwoRanksWithThePairCrossingTheBoundary
 // the pair drifts across the boundary and breaks at the same step.
 TEST(TwoParticleBond, PairBondedAcrossTwelvePercentOfTheMeanRadiusFollowsTheEnvelope) {
   const double gap = 0.12 * R;
-  Vars vars = {{"motion", "pull"}, {"steps", "12000"}, {"every", "1"},
-               {"gap0", softbond_test::num(gap)}, {"install", "gap 0.13"},
-               {"shift", "-0.003"}, {"drift", "3"}};
+  Vars vars = {{"motion", "pull"},      {"steps", "12000"},
+               {"every", "1"},          {"gap0", softbond_test::num(gap)},
+               {"install", "gap 0.13"}, {"shift", "-0.003"},
+               {"drift", "3"}};
   const SceneRun one = two_particle(vars, 1);
   EXPECT_NE(one.screen.find("installed 1 bonds"), std::string::npos) << one.screen;
   const auto rows = read_table(one.file("motion.txt"));
   ASSERT_GT(rows.size(), 10000u);
   double max_err = 0.0;
-  for (const auto &r : rows) max_err = std::max(max_err, std::fabs(-r[kFx] - envelope(r[kDist] - 2 * R - gap)));
+  for (const auto &r : rows)
+    max_err = std::max(max_err, std::fabs(-r[kFx] - envelope(r[kDist] - 2 * R - gap)));
   // 1e-6 F_max as for the touching pair: the printed distance carries 15 digits.
   EXPECT_LT(max_err, 1e-6 * Fmax);
   vars.insert(vars.end(), {{"px", "2"}, {"py", "1"}, {"pz", "1"}});
